@@ -1,0 +1,25 @@
+find_package(Catch2 2.13 REQUIRED)
+
+# One Catch2 main for every test executable.
+add_library(fingersmc_catch_main STATIC catch_main.cpp)
+target_link_libraries(fingersmc_catch_main PUBLIC Catch2::Catch2)
+
+# fingersmc_add_test(NAME src... [LIBS libs...] [DEFS defs...])
+function(fingersmc_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;DEFS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE fingersmc::core fingersmc_catch_main fingersmc_warnings ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE ${ARG_DEFS})
+  add_test(NAME ${name} COMMAND ${name})
+  if(ARG_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
+endfunction()
+
+# Each area keeps its tests in its own file, so that work on one area does
+# not touch another's.
+foreach(area IN ITEMS core controller reference c_api embedded sim cli packaging reliability)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
+  endif()
+endforeach()
