@@ -20,6 +20,10 @@ option(FINGERSMC_BUILD_TESTS "Build the test suite" ON)
 option(FINGERSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
 option(FINGERSMC_WARNINGS_AS_ERRORS "Treat warnings on our own code as errors" OFF)
 option(FINGERSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The sanitizer and fuzz tests configure nested trees of this project; those
+# trees set this OFF so that they do not recurse into nested builds again
+# (tests/*.cmake guard their nested-build tests with it).
+option(FINGERSMC_NESTED_TESTS "Add the tests that configure nested build trees (sanitize, fuzz, cross, packaging)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -46,9 +50,7 @@ target_compile_features(fingersmc_core INTERFACE cxx_std_17)
 
 set(FINGERSMC_EXPORT_TARGETS fingersmc_core)
 add_subdirectory(src)
-if(FINGERSMC_BUILD_SIM)
-  add_subdirectory(apps)
-endif()
+add_subdirectory(apps)
 
 # ---- install and package config ------------------------------------------
 install(DIRECTORY include/fingersmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -72,7 +74,4 @@ install(FILES data/index_finger_closing.csv data/README.md DESTINATION ${CMAKE_I
 if(FINGERSMC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(FINGERSMC_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
 endif()

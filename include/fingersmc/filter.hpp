@@ -28,4 +28,12 @@ Scalar filterPole(FilterDiscretization d, Scalar dt_s, Scalar tau_s) noexcept {
   return d == FilterDiscretization::zero_order_hold ? exp(-dt_s / tau_s) : tau_s / (tau_s + dt_s);
 }
 
+/// One sample of the filter, y_k = p y_{k-1} + (1 - p) x_{k-1} (spec 5):
+/// the previous output y_prev and the previous input x_prev in, y_k out.
+/// Works on scalars and on fixed-size Eigen vectors alike.
+template <class Scalar, class Value>
+Value filterStep(Scalar pole, const Value& y_prev, const Value& x_prev) noexcept {
+  return pole * y_prev + (Scalar(1) - pole) * x_prev;
+}
+
 }  // namespace fingersmc

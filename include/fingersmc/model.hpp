@@ -10,7 +10,7 @@
 namespace fingersmc {
 
 /// Constant combinations of the parameters that appear in M, C and G
-/// (docs/model.md, "Closed forms").
+/// (docs/model.md, sections 2-4).
 template <class Scalar>
 struct InertialConstants {
   Scalar k1, k2, k3;     ///< link inertias about their joints, with the links beyond as point masses

@@ -159,7 +159,7 @@ class SlidingModeController {
       return;
     }
     const JointVector<Scalar> sigma = options_.lambda_per_s.cwiseProduct(ref.theta - x.theta) + (ref.omega - x.omega);
-    const JointVector<Scalar> u_eq_hat = pole_ * u_eq_hat_ + (Scalar(1) - pole_) * u_;  // spec 5
+    const JointVector<Scalar> u_eq_hat = filterStep(pole_, u_eq_hat_, u_);  // eq. (15), spec 5
     JointVector<Scalar> u = u_eq_hat + massMatrix(model_, t) * options_.gamma_per_s.cwiseProduct(sigma);  // eq. (16)
     if (!u.allFinite()) {
       fault_ = true;

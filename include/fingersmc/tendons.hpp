@@ -4,6 +4,7 @@
 // inversion, and the pull-only allocation that firmware needs.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -162,6 +163,23 @@ ValidationReport validate(const AllocationOptions<Scalar>& o) noexcept {
   return r;
 }
 
+namespace detail {
+/// Exactly validate(o).ok() without building a ValidationReport (about
+/// 1 KiB to clear), since the allocation checks its options at every
+/// control sample. NaN fails every comparison, as in validate().
+template <class Scalar>
+inline bool allocationOptionsOk(const AllocationOptions<Scalar>& o) noexcept {
+  using std::isfinite;
+  const Scalar p = o.pretension_N;
+  bool ok = isfinite(p) && p >= Scalar(0);
+  for (int i = 0; i < kJoints; ++i) {
+    const Scalar mf = o.max_flexor_N(i), me = o.max_extensor_N(i);
+    ok = ok & (mf > Scalar(0)) & (mf >= p) & (me > Scalar(0)) & (me >= p);
+  }
+  return ok;
+}
+}  // namespace detail
+
 /// Turns a generalized torque u into six pulling forces (spec 4). From the
 /// distal link back, the remainder of u_i after the more distal tendons'
 /// share is carried by link i's flexor (remainder above the idle
@@ -170,9 +188,12 @@ ValidationReport validate(const AllocationOptions<Scalar>& o) noexcept {
 /// joints see the clipped force.
 ///
 /// Returns ok when R F reproduces u; clipped when a limit was active;
-/// singular when a lever arm R_ii is zero or not finite; non_finite when u is
-/// not finite (forces then hold the pretension); invalid_argument when the
-/// options do not validate (forces then hold zero). Constant time, no heap.
+/// singular when R holds a non-finite entry or a lever arm R_ii that is not
+/// above 1e-6 of R's largest entry (with the sign of its tendon), the ratio
+/// validate(Params) asks of the lever over the link length (that link and
+/// the more proximal ones then hold the pretension); non_finite when u is not finite
+/// (forces then hold the pretension); invalid_argument when the options do
+/// not validate (forces then hold zero). Constant time, no heap.
 template <class Scalar>
 [[nodiscard]] Status allocateTendonForces(const TendonMap<Scalar>& R, const NonDeduced<JointVector<Scalar>>& u,
                                           const AllocationOptions<Scalar>& options,
@@ -180,16 +201,21 @@ template <class Scalar>
   using std::isfinite;
   forces.flexor.setZero();
   forces.extensor.setZero();
-  if (!validate(options).ok()) return Status::invalid_argument;
+  if (!detail::allocationOptionsOk(options)) return Status::invalid_argument;
   const Scalar p = options.pretension_N;
   forces.flexor.setConstant(p);
   forces.extensor.setConstant(p);
   if (!u.allFinite()) return Status::non_finite;
+  if (!R.flexor.allFinite() || !R.extensor.allFinite()) return Status::singular;
+  // A lever arm of round-off size would turn a small torque into absurd
+  // forces with status ok; the scale is the longest moment arm in R.
+  const Scalar tiny =
+      Scalar(1e-6) * (std::max)(R.flexor.cwiseAbs().maxCoeff(), R.extensor.cwiseAbs().maxCoeff());
   Status status = Status::ok;
   for (int i = kJoints - 1; i >= 0; --i) {
     const Scalar rf = R.flexor(i, i);
     const Scalar re = R.extensor(i, i);
-    if (!isfinite(rf) || !isfinite(re) || !(rf > Scalar(0)) || !(re < Scalar(0))) return Status::singular;
+    if (!(rf > tiny) || !(re < -tiny)) return Status::singular;
     Scalar rest = u(i);
     for (int k = i + 1; k < kJoints; ++k) {
       rest -= R.flexor(i, k) * forces.flexor(k) + R.extensor(i, k) * forces.extensor(k);

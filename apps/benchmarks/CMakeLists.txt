@@ -1,0 +1,85 @@
+# Google Benchmark suite (issue 6; docs/performance.md). Timings are never
+# tests: ctest only runs each binary briefly (label "benchmark_smoke") so
+# that the suite cannot rot.
+find_package(benchmark 1.7 REQUIRED)
+
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _fingersmc_bench_config)
+set(FINGERSMC_BENCH_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_fingersmc_bench_config}}")
+string(STRIP "${FINGERSMC_BENCH_CXX_FLAGS}" FINGERSMC_BENCH_CXX_FLAGS)
+
+# fingersmc_add_benchmark(name SOURCES ... [LIBS ...] [OPTIONS ...])
+function(fingersmc_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;OPTIONS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE fingersmc::core benchmark::benchmark fingersmc_warnings ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE ${ARG_OPTIONS})
+  string(REPLACE ";" " " _opts "${ARG_OPTIONS}")
+  string(STRIP "${FINGERSMC_BENCH_CXX_FLAGS} ${_opts}" _flags)
+  target_compile_definitions(${name} PRIVATE "FINGERSMC_BENCH_CXX_FLAGS=\"${_flags}\"")
+  # The smoke run is added to the top directory, where enable_testing() is
+  # called after apps/ is configured (a test added here would be dropped).
+  # EVAL expands ${name} now; a deferred call's arguments would be read later.
+  if(FINGERSMC_BUILD_TESTS)
+    cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL fingersmc_add_benchmark_smoke_test [[${name}]])")
+  endif()
+endfunction()
+
+# Runs one benchmark binary for a few milliseconds per benchmark: it must
+# start, pass its own start-up checks and finish without error.
+function(fingersmc_add_benchmark_smoke_test name)
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.002)
+  set_tests_properties(${name}_smoke PROPERTIES LABELS "benchmark_smoke" TIMEOUT 60)
+endfunction()
+
+fingersmc_add_benchmark(fingersmc_bench_core SOURCES bench_core.cpp)
+
+# ---- peers: Pinocchio and MuJoCo on the same finger (optional) -------------
+# Off by default: the library and its tests never need them. Install them
+# with scripts/install-bench-peers.sh <build dir>, then configure with
+# -DFINGERSMC_BENCH_PEERS=ON.
+option(FINGERSMC_BENCH_PEERS "Build fingersmc_bench_peers against Pinocchio and MuJoCo" OFF)
+set(FINGERSMC_PINOCCHIO_PREFIX "${PROJECT_BINARY_DIR}/peers/pinocchio/cmeel.prefix" CACHE PATH
+    "cmeel.prefix folder of the unpacked libpinocchio wheel (headers only are used)")
+if(FINGERSMC_BENCH_PEERS)
+  set(_peer_sources bench_peers.cpp)
+  set(_peer_libs "")
+  set(_peer_defs "")
+  # Pinocchio: its CMake config needs urdfdom_headers, which the wheel lacks,
+  # so use its headers directly with the compile definitions of its
+  # header-only target pinocchio::pinocchio_headers (pinocchioTargets.cmake).
+  if(EXISTS "${FINGERSMC_PINOCCHIO_PREFIX}/include/pinocchio/multibody.hpp")
+    find_package(Boost 1.71 REQUIRED)
+    add_library(fingersmc_bench_pinocchio INTERFACE)
+    target_include_directories(fingersmc_bench_pinocchio SYSTEM INTERFACE "${FINGERSMC_PINOCCHIO_PREFIX}/include")
+    target_compile_definitions(fingersmc_bench_pinocchio INTERFACE
+      BOOST_MPL_LIMIT_LIST_SIZE=30 BOOST_MPL_LIMIT_VECTOR_SIZE=30 BOOST_MPL_CFG_NO_PREPROCESSED_HEADERS
+      BOOST_FUSION_INVOKE_MAX_ARITY=12)
+    target_link_libraries(fingersmc_bench_pinocchio INTERFACE Eigen3::Eigen Boost::boost)
+    list(APPEND _peer_sources peer_pinocchio.cpp)
+    list(APPEND _peer_libs fingersmc_bench_pinocchio)
+    list(APPEND _peer_defs FINGERSMC_BENCH_HAVE_PINOCCHIO)
+    message(STATUS "fingersmc_bench_peers: Pinocchio headers from ${FINGERSMC_PINOCCHIO_PREFIX}")
+  else()
+    message(WARNING "FINGERSMC_BENCH_PEERS: no Pinocchio headers under ${FINGERSMC_PINOCCHIO_PREFIX} "
+                    "(run scripts/install-bench-peers.sh); building without Pinocchio")
+  endif()
+  # MuJoCo: Debian 12's mujoco::mujoco target lists a missing qhull include
+  # folder, which CMake rejects; the header and the library suffice.
+  find_path(FINGERSMC_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(FINGERSMC_MUJOCO_LIBRARY mujoco)
+  if(FINGERSMC_MUJOCO_INCLUDE_DIR AND FINGERSMC_MUJOCO_LIBRARY)
+    add_library(fingersmc_bench_mujoco INTERFACE)
+    target_include_directories(fingersmc_bench_mujoco SYSTEM INTERFACE "${FINGERSMC_MUJOCO_INCLUDE_DIR}")
+    target_link_libraries(fingersmc_bench_mujoco INTERFACE "${FINGERSMC_MUJOCO_LIBRARY}")
+    list(APPEND _peer_sources peer_mujoco.cpp)
+    list(APPEND _peer_libs fingersmc_bench_mujoco)
+    list(APPEND _peer_defs FINGERSMC_BENCH_HAVE_MUJOCO)
+    message(STATUS "fingersmc_bench_peers: MuJoCo from ${FINGERSMC_MUJOCO_LIBRARY}")
+  else()
+    message(WARNING "FINGERSMC_BENCH_PEERS: MuJoCo not found (Debian libmujoco-dev); building without MuJoCo")
+  endif()
+  if(_peer_defs)
+    fingersmc_add_benchmark(fingersmc_bench_peers SOURCES ${_peer_sources} LIBS ${_peer_libs})
+    target_compile_definitions(fingersmc_bench_peers PRIVATE ${_peer_defs})
+  endif()
+endif()

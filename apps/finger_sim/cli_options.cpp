@@ -1,0 +1,623 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "cli_options.hpp"
+
+#include "fingersmc/sim/plant.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#ifndef FINGERSMC_VERSION
+#define FINGERSMC_VERSION "unknown"
+#endif
+
+namespace finger_sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One key of the command line and the config file (same names, without
+/// the leading "--" in the file).
+struct Key {
+  const char* name;
+  const char* type_name;  // empty for a flag
+  const char* help;
+};
+
+// The help text of each key says its unit, its default and where that comes
+// from, so that --help documents every flag (issue 4).
+const Key kKeys[] = {
+    {"reference", "PATH",
+     "Reference CSV (t_s,mcp_deg,pip_deg,dip_deg; data/README.md). Default: the shipped "
+     "index_finger_closing.csv (see DEFAULT REFERENCE below)"},
+    {"out", "PATH", "Trace CSV to write, one row per control sample. Default: finger_sim.csv"},
+    {"duration", "S", "Simulated time [s], > 0. Default: 0.96 (the last data sample, spec 7)"},
+    {"dt", "S", "Control sampling time [s], > 0. Default: 0.001 (1 kHz, spec 7)"},
+    {"lambda", "L|L1,L2,L3",
+     "Sliding-surface slopes Lambda [1/s], > 0, one for all joints or MCP,PIP,DIP. Default: 50 "
+     "(spec 7)"},
+    {"gamma", "G|G1,G2,G3", "Reaching gains Gamma [1/s], > 0. Default: 200,400,600 (paper Table 2)"},
+    {"filter-tau", "S",
+     "Time constant T of the equivalent-control filter [s], >= 0 (0: no filtering). Default: "
+     "0.001 (paper Table 2)"},
+    {"fault-mu", "NM",
+     "Coulomb friction of the PIP fault [N m], >= 0 (paper eq. 17). Default: 5e-4 (spec 7)"},
+    {"fault-time", "S", "Time the PIP fault switches on [s], >= 0. Default: 0.5 (paper section 4)"},
+    {"no-fault", "", "Run without the PIP fault (same as --fault-mu 0)"},
+    {"friction", "exact|tanh",
+     "Fault friction model: exact stick-slip (spec 3) or a regularized tanh. Default: exact"},
+    {"init-ueq", "gravity|zero",
+     "Start of the filter state u_eq_hat and u_-1: G(theta(0)) of the controller's model, or 0. "
+     "Default: gravity (spec 7)"},
+    {"model-scale", "K",
+     "The controller's model masses and inertias times K, > 0 (the plant keeps Table 1). "
+     "Default: 1"},
+    {"gravity", "GX,GY",
+     "Gravity in the base frame [m/s^2] (x along the metacarpal, y to the palm side), for plant "
+     "and controller. Default: 0,-9.81 (spec 2)"},
+    {"controller", "smc|smc-model|ctc|pid",
+     "smc: the paper's SMC (spec 5); smc-model: SMC with the computed equivalent control (paper "
+     "eqs. 12-14); ctc: computed-torque PD; pid: independent-joint PID with gravity feed-forward. "
+     "Default: smc"},
+    {"integrator", "cvode|erk",
+     "Plant integrator: CVODE (the reference path) or ARKODE ERKStep Dormand-Prince (fast). "
+     "Default: cvode"},
+    {"rtol", "R", "Relative tolerance of the integrator, in [1e-15, 1). Default: "},
+    {"atol", "A", "Absolute tolerance of the integrator [rad, rad/s], > 0. Default: "},
+    {"fit-order", "N",
+     "Order of the least-squares polynomial fitted to each joint, 0..10. Default: 6 (paper "
+     "section 4)"},
+    {"quiet", "", "Print no summary (errors still go to stderr)"},
+};
+
+constexpr int kFitMaxOrder = 10;  // PolynomialReference<double>::kMaxOrder
+
+/// Where a raw value came from, for the error message.
+struct Source {
+  std::string file;  // empty: the command line
+  int line = 0;
+  std::string key;
+
+  std::string where() const {
+    if (file.empty()) return "--" + key;
+    return file + ":" + std::to_string(line) + ": field '" + key + "'";
+  }
+};
+
+struct RawValue {
+  std::string text;
+  Source source;
+};
+
+[[noreturn]] void fail(const Source& s, const std::string& problem) {
+  throw UsageError(s.where() + ": " + problem);
+}
+
+std::string inQuotes(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+    if (out.size() > 60) {
+      out += "...";
+      break;
+    }
+  }
+  return out + "'";
+}
+
+std::string trim(const std::string& s) {
+  const char* ws = " \t\r";
+  const auto b = s.find_first_not_of(ws);
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(ws);
+  return s.substr(b, e - b + 1);
+}
+
+std::string formatNumber(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+/// A finite double, all of the text, nothing else (std::from_chars, so
+/// "0x10", "1e", "1.5s" and "" are all refused).
+double parseNumber(const std::string& text, const Source& s) {
+  std::string t = trim(text);
+  if (t.empty()) fail(s, "expected a number (got an empty value)");
+  const char* b = t.data();
+  if (*b == '+') ++b;
+  double v = 0.0;
+  const auto r = std::from_chars(b, t.data() + t.size(), v);
+  if (r.ec == std::errc::result_out_of_range) fail(s, "number out of range (got " + inQuotes(t) + ")");
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+    fail(s, "expected a number (got " + inQuotes(t) + ")");
+  if (!std::isfinite(v)) fail(s, "must be a finite number (got " + inQuotes(t) + ")");
+  return v;
+}
+
+double parsePositive(const RawValue& r) {
+  const double v = parseNumber(r.text, r.source);
+  if (!(v > 0.0)) fail(r.source, "must be positive (got " + trim(r.text) + ")");
+  return v;
+}
+
+double parseNonNegative(const RawValue& r) {
+  const double v = parseNumber(r.text, r.source);
+  if (v < 0.0) fail(r.source, "must not be negative (got " + trim(r.text) + ")");
+  return v + 0.0;  // -0 becomes +0
+}
+
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : text) {
+    if (c == ',') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(cur);
+  return parts;
+}
+
+/// n1 or n3 comma-separated numbers; each must be positive when asked.
+std::vector<double> parseList(const RawValue& r, std::size_t n_a, std::size_t n_b, bool positive) {
+  const auto parts = splitCommas(r.text);
+  if (parts.size() != n_a && parts.size() != n_b) {
+    std::string want = std::to_string(n_a);
+    if (n_b != n_a) want += " or " + std::to_string(n_b);
+    fail(r.source, "expected " + want + " comma-separated numbers (got " + std::to_string(parts.size()) +
+                       " in " + inQuotes(r.text) + ")");
+  }
+  std::vector<double> v;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    Source s = r.source;
+    const double x = parseNumber(parts[i], s);
+    if (positive && !(x > 0.0)) {
+      fail(s, "value " + std::to_string(i + 1) + " must be positive (got " + trim(parts[i]) + ")");
+    }
+    v.push_back(x + 0.0);
+  }
+  return v;
+}
+
+fingersmc::JointVector<double> parseJointList(const RawValue& r) {
+  const auto v = parseList(r, 1, 3, true);
+  if (v.size() == 1) return fingersmc::JointVector<double>::Constant(v[0]);
+  return {v[0], v[1], v[2]};
+}
+
+template <class Enum, std::size_t N>
+Enum parseChoice(const RawValue& r, const std::pair<const char*, Enum> (&choices)[N]) {
+  const std::string t = trim(r.text);
+  std::string names;
+  for (const auto& c : choices) {
+    if (t == c.first) return c.second;
+    names += names.empty() ? "" : ", ";
+    names += c.first;
+  }
+  fail(r.source, "expected one of " + names + " (got " + inQuotes(t) + ")");
+}
+
+bool parseBool(const RawValue& r) {
+  const std::string t = trim(r.text);
+  if (t == "true" || t == "1") return true;
+  if (t == "false" || t == "0") return false;
+  fail(r.source, "expected true or false (got " + inQuotes(t) + ")");
+}
+
+int parseFitOrder(const RawValue& r) {
+  const std::string t = trim(r.text);
+  int v = 0;
+  const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || res.ec != std::errc() || res.ptr != t.data() + t.size()) {
+    fail(r.source, "expected a whole number (got " + inQuotes(t) + ")");
+  }
+  if (v < 0 || v > kFitMaxOrder) {
+    fail(r.source, "must be between 0 and " + std::to_string(kFitMaxOrder) + " (got " + t + ")");
+  }
+  return v;
+}
+
+const Key* findKey(const std::string& name) {
+  for (const Key& k : kKeys) {
+    if (name == k.name) return &k;
+  }
+  return nullptr;
+}
+
+/// Reads the config file: `key = value` lines (a TOML subset, see --help).
+std::map<std::string, RawValue> readConfigFile(const std::string& path) {
+  const Source flag{"", 0, "config"};
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) fail(flag, inQuotes(path) + " is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(flag, "cannot read " + inQuotes(path) + ": " + std::strerror(errno));
+  // A config file is a few hundred bytes; a huge one is a mistake (the
+  // wrong file), refused before it is read into memory.
+  constexpr std::uintmax_t kMaxBytes = 1u << 20;
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > kMaxBytes) {
+    fail(flag, inQuotes(path) + " is " + std::to_string(size) + " bytes; a config file is at most 1 MiB");
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+
+  const fs::path base = fs::path(path).parent_path();
+  std::map<std::string, RawValue> values;
+  std::istringstream lines(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(lines, line)) {
+    ++number;
+    Source here{path, number, ""};
+    auto locate = [&](const std::string& problem) -> UsageError {
+      return UsageError(path + ":" + std::to_string(number) + ": " + problem);
+    };
+    if (line.find('\0') != std::string::npos)
+      throw locate("binary data (a NUL byte); expected 'key = value'");
+    std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    if (t[0] == '[') throw locate("sections are not supported; put every key at the top level");
+    const auto eq = t.find('=');
+    if (eq == std::string::npos) throw locate("expected 'key = value' (got " + inQuotes(t) + ")");
+    std::string key = trim(t.substr(0, eq));
+    std::string value = trim(t.substr(eq + 1));
+    for (char& c : key) {
+      if (c == '_') c = '-';  // TOML habit: fault_mu means fault-mu
+    }
+    here.key = key;
+    if (key.empty()) throw locate("missing key before '='");
+    if (key == "config") fail(here, "a config file cannot include another one");
+    const Key* k = findKey(key);
+    if (k == nullptr) fail(here, "unknown key (the keys are the long flags without '--'; see --help)");
+    // Value forms: "quoted string" (no escapes), [a, b, c] array, or bare;
+    // a bare or array value may end in a # comment.
+    if (!value.empty() && value[0] == '"') {
+      const auto close = value.find('"', 1);
+      if (close == std::string::npos) fail(here, "missing closing '\"'");
+      const std::string rest = trim(value.substr(close + 1));
+      if (!rest.empty() && rest[0] != '#') fail(here, "unexpected text after the closing '\"'");
+      value = value.substr(1, close - 1);
+    } else {
+      const auto hash = value.find('#');
+      if (hash != std::string::npos) value = trim(value.substr(0, hash));
+      if (!value.empty() && value[0] == '[') {
+        if (value.back() != ']') fail(here, "missing closing ']'");
+        value = value.substr(1, value.size() - 2);
+      }
+    }
+    if (value.empty()) fail(here, "missing value after '='");
+    if ((key == "reference" || key == "out") && fs::path(value).is_relative()) {
+      value = (base / value).lexically_normal().string();  // relative to the config file
+    }
+    const auto prev = values.find(key);
+    if (prev != values.end()) {
+      fail(here, "given twice (first on line " + std::to_string(prev->second.source.line) + ")");
+    }
+    values[key] = RawValue{value, here};
+  }
+  return values;
+}
+
+fs::path executableDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+const char* kHelpFooter = R"(
+DEFAULT REFERENCE
+  Without --reference, finger_sim uses index_finger_closing.csv from
+  <prefix>/share/fingersmc/ next to an installed executable (<prefix>/bin),
+  else from the source tree's data/ folder it was built from.
+
+CONFIG FILE (--config FILE)
+  The same keys as the long flags, without '--', one per line:
+      # paper scenario with a stronger fault
+      fault-mu = 2e-3
+      lambda = [50, 50, 50]      # or "50,50,50" or 50
+      reference = "my_data.csv"  # relative paths: to the config file's folder
+      no-fault = false           # flags take true or false
+  '#' starts a comment; '_' may stand for '-' in a key (fault_mu). An
+  unknown key, a key given twice and sections ([...]) are errors. A flag
+  given on the command line overrides the same key in the file.
+
+OUTPUT
+  The trace (--out) is written to a temporary file in the same folder and
+  renamed when the run succeeds: a failed run leaves no partial file and
+  keeps an earlier one. Columns: t, theta_ref_1..3, theta_1..3, omega_1..3,
+  sigma_1..3, u_1..3, u_eq_hat_1..3, F_flex_1..3, F_ext_1..3, tip_x, tip_y,
+  tau_fault_2 (SI: s, rad, rad/s, N m, N, m); row k holds the state at
+  t_k = k dt and the control applied on [t_k, t_k+1). Index 1 is MCP, 2 PIP,
+  3 DIP.
+
+EXIT STATUS
+  0 success, 2 bad input (one line on stderr naming the flag, file, line or
+  field), 1 the simulation or writing the trace failed.
+)";
+
+}  // namespace
+
+std::string defaultReferencePath() {
+  std::error_code ec;
+  const fs::path dir = executableDir();
+  if (!dir.empty()) {
+    const fs::path installed = dir / ".." / "share" / "fingersmc" / "index_finger_closing.csv";
+    if (fs::is_regular_file(installed, ec)) return installed.lexically_normal().string();
+  }
+#ifdef FINGERSMC_SOURCE_DATA_DIR
+  const fs::path source = fs::path(FINGERSMC_SOURCE_DATA_DIR) / "index_finger_closing.csv";
+  if (fs::is_regular_file(source, ec)) return source.string();
+#endif
+  return "";
+}
+
+const char* toString(ControllerKind k) {
+  switch (k) {
+    case ControllerKind::smc:
+      return "smc";
+    case ControllerKind::smc_model:
+      return "smc-model";
+    case ControllerKind::ctc:
+      return "ctc";
+    case ControllerKind::pid:
+      return "pid";
+  }
+  return "?";
+}
+const char* toString(FrictionKind k) { return k == FrictionKind::exact ? "exact" : "tanh"; }
+const char* toString(IntegratorKind k) { return k == IntegratorKind::cvode ? "cvode" : "erk"; }
+const char* toString(FilterStartKind k) { return k == FilterStartKind::gravity ? "gravity" : "zero"; }
+
+ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out) {
+  CLI::App app{"finger_sim " FINGERSMC_VERSION
+               ": simulate the sliding-mode control of a tendon-driven prosthetic finger (Yagiz, Arslan, "
+               "Hacioglu 2007) and write a CSV trace. With no arguments it runs the paper scenario (spec 7).",
+               "finger_sim"};
+  app.set_version_flag("--version", "finger_sim " FINGERSMC_VERSION);
+  app.footer(kHelpFooter);
+  app.get_formatter()->column_width(34);
+
+  // Every key is read as text and converted below, so that each bad value
+  // gets our message; a repeated flag is found by its count.
+  std::map<std::string, std::vector<std::string>> cli_values;
+  std::map<std::string, CLI::Option*> cli_options;
+  std::string config_path;
+  CLI::Option* config_opt =
+      app.add_option("--config", config_path,
+                     "Read keys from FILE (format under CONFIG FILE below); flags given "
+                     "on the command line override it")
+          ->type_name("FILE")
+          ->allow_extra_args(false);
+  for (const Key& k : kKeys) {
+    const std::string flag = std::string("--") + k.name;
+    CLI::Option* o = nullptr;
+    std::string help = k.help;
+    // The tolerances' defaults are the simulator's own (PlantOptions).
+    if (flag == "--rtol") help += formatNumber(fingersmc::sim::PlantOptions{}.rtol) + " (sim::PlantOptions)";
+    if (flag == "--atol") help += formatNumber(fingersmc::sim::PlantOptions{}.atol) + " (sim::PlantOptions)";
+    if (k.type_name[0] == '\0') {
+      // Const: CLI11's add_flag(name, T&) takes a non-const string as the
+      // variable to store the flag's value in, not as its description.
+      const std::string& description = help;
+      o = app.add_flag(flag, description)->disable_flag_override();
+    } else {
+      o = app.add_option(flag, cli_values[k.name], help)
+              ->type_name(k.type_name)
+              ->expected(1)
+              ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+              ->allow_extra_args(false);
+    }
+    cli_options[k.name] = o;
+  }
+
+  // CLI11 2.1 reads "--dt=" as "--dt" and takes the next argument as its
+  // value ("--dt= --out x" would set dt to "--out"): refuse it first.
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") break;
+    if (a.rfind("--", 0) == 0 && a.size() > 3 && a.back() == '=' && a.find('=') == a.size() - 1) {
+      throw UsageError(a.substr(0, a.size() - 1) + ": missing value after '='");
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::cout << app.help();
+    return ParseOutcome::exit_success;
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << "finger_sim " FINGERSMC_VERSION "\n";
+    return ParseOutcome::exit_success;
+  } catch (const CLI::ParseError& e) {
+    // CLI11 says "The following argument was not expected: --x" or
+    // "--dt: 1 required S missing": one line already.
+    std::string msg = e.what();
+    for (char& c : msg) {
+      if (c == '\n') c = ' ';
+    }
+    // "--dt: 1 required S missing" reads better as "--dt: missing value",
+    // "no-fault was given a disallowed flag override" as "--no-fault: takes no value".
+    const std::string override_text = " was given a disallowed flag override";
+    const auto over = msg.find(override_text);
+    if (over != std::string::npos) msg = "--" + msg.substr(0, over) + ": takes no value";
+    const auto colon = msg.find(": ");
+    if (msg.rfind("--", 0) == 0 && colon != std::string::npos && msg.size() > 8 &&
+        msg.compare(msg.size() - 8, 8, " missing") == 0) {
+      msg = msg.substr(0, colon) + ": missing value";
+    }
+    throw UsageError(msg + " (see --help)");
+  }
+
+  // Merge: the command line, then the config file for keys not given there.
+  std::map<std::string, RawValue> raw;
+  if (config_opt->count() > 1) fail(Source{"", 0, "config"}, "given more than once");
+  for (const Key& k : kKeys) {
+    const CLI::Option* o = cli_options[k.name];
+    if (o->count() > 1) fail(Source{"", 0, k.name}, "given more than once");
+    if (o->count() == 1) {
+      raw[k.name] =
+          RawValue{k.type_name[0] == '\0' ? "true" : cli_values[k.name].front(), Source{"", 0, k.name}};
+    }
+  }
+  std::map<std::string, RawValue> from_file;
+  if (config_opt->count() == 1) {
+    if (config_path.empty()) fail(Source{"", 0, "config"}, "expected a file name (got an empty value)");
+    out.config_path = config_path;
+    from_file = readConfigFile(config_path);
+  }
+  auto fault_conflict = [&](const std::map<std::string, RawValue>& level) {
+    const auto nf = level.find("no-fault");
+    if (nf == level.end() || !parseBool(nf->second)) return;
+    for (const char* other : {"fault-mu", "fault-time"}) {
+      const auto it = level.find(other);
+      if (it != level.end()) {
+        fail(nf->second.source, std::string("conflicts with ") +
+                                    (it->second.source.file.empty() ? "--" : "") + other +
+                                    " (give one of them)");
+      }
+    }
+  };
+  fault_conflict(raw);
+  fault_conflict(from_file);
+  for (auto& [key, value] : from_file) {
+    // A fault setting on the command line beats the opposite one in the
+    // file: --fault-mu undoes the file's no-fault, --no-fault its fault-mu.
+    const bool cli_fault_on = raw.count("fault-mu") || raw.count("fault-time");
+    if (key == "no-fault" && cli_fault_on) continue;
+    if ((key == "fault-mu" || key == "fault-time") && raw.count("no-fault")) continue;
+    raw.emplace(key, value);
+  }
+
+  auto get = [&](const char* key) -> const RawValue* {
+    const auto it = raw.find(key);
+    return it == raw.end() ? nullptr : &it->second;
+  };
+
+  if (const RawValue* r = get("reference")) {
+    out.reference_path = r->text;
+    out.reference_given = true;
+  }
+  if (const RawValue* r = get("out")) {
+    if (trim(r->text).empty()) fail(r->source, "expected a file name (got an empty value)");
+    out.out_path = r->text;
+  }
+  if (const RawValue* r = get("duration")) out.duration_s = parsePositive(*r);
+  if (const RawValue* r = get("dt")) out.dt_s = parsePositive(*r);
+  if (const RawValue* r = get("lambda")) out.lambda_per_s = parseJointList(*r);
+  if (const RawValue* r = get("gamma")) out.gamma_per_s = parseJointList(*r);
+  if (const RawValue* r = get("filter-tau")) out.filter_tau_s = parseNonNegative(*r);
+  if (const RawValue* r = get("fault-mu")) out.fault_mu_Nm = parseNonNegative(*r);
+  if (const RawValue* r = get("fault-time")) out.fault_time_s = parseNonNegative(*r);
+  if (const RawValue* r = get("no-fault")) out.fault_enabled = !parseBool(*r);
+  if (!out.fault_enabled) out.fault_mu_Nm = 0.0;
+  if (const RawValue* r = get("friction")) {
+    static const std::pair<const char*, FrictionKind> c[] = {{"exact", FrictionKind::exact},
+                                                             {"tanh", FrictionKind::tanh}};
+    out.friction = parseChoice(*r, c);
+  }
+  if (const RawValue* r = get("init-ueq")) {
+    static const std::pair<const char*, FilterStartKind> c[] = {{"gravity", FilterStartKind::gravity},
+                                                                {"zero", FilterStartKind::zero}};
+    out.init_ueq = parseChoice(*r, c);
+  }
+  if (const RawValue* r = get("model-scale")) out.model_scale = parsePositive(*r);
+  if (const RawValue* r = get("gravity")) {
+    const auto v = parseList(*r, 2, 2, false);
+    out.gravity_mps2 = {v[0], v[1]};
+  }
+  if (const RawValue* r = get("controller")) {
+    static const std::pair<const char*, ControllerKind> c[] = {{"smc", ControllerKind::smc},
+                                                               {"smc-model", ControllerKind::smc_model},
+                                                               {"ctc", ControllerKind::ctc},
+                                                               {"pid", ControllerKind::pid}};
+    out.controller = parseChoice(*r, c);
+  }
+  if (const RawValue* r = get("integrator")) {
+    static const std::pair<const char*, IntegratorKind> c[] = {{"cvode", IntegratorKind::cvode},
+                                                               {"erk", IntegratorKind::erk}};
+    out.integrator = parseChoice(*r, c);
+  }
+  if (const RawValue* r = get("rtol")) out.rtol = parsePositive(*r);
+  if (const RawValue* r = get("atol")) out.atol = parsePositive(*r);
+  if (const RawValue* r = get("fit-order")) out.fit_order = parseFitOrder(*r);
+  if (const RawValue* r = get("quiet")) out.quiet = parseBool(*r);
+
+  // A gain the chosen controller does not have is an error, not silently
+  // ignored: --gamma with --controller pid would change nothing.
+  struct Applies {
+    const char* key;
+    bool smc, smc_model, ctc, pid;
+  };
+  static const Applies kApplies[] = {{"lambda", true, true, false, false},
+                                     {"gamma", true, true, false, false},
+                                     {"filter-tau", true, false, false, false},
+                                     {"init-ueq", true, false, false, false}};
+  for (const Applies& a : kApplies) {
+    const RawValue* r = get(a.key);
+    if (r == nullptr) continue;
+    const bool ok = (out.controller == ControllerKind::smc && a.smc) ||
+                    (out.controller == ControllerKind::smc_model && a.smc_model) ||
+                    (out.controller == ControllerKind::ctc && a.ctc) ||
+                    (out.controller == ControllerKind::pid && a.pid);
+    if (!ok) {
+      fail(r->source, std::string("does not apply to --controller ") + toString(out.controller) +
+                          (a.smc_model ? " (only to smc and smc-model)" : " (only to smc)"));
+    }
+  }
+
+  // Run length: dt at most the duration, at most kMaxSamples intervals
+  // (the ratio is checked in double first: a tiny dt overflows a long).
+  const RawValue* dt_raw = get("dt");
+  const Source dt_src =
+      dt_raw ? dt_raw->source : (get("duration") ? get("duration")->source : Source{"", 0, "dt"});
+  if (out.dt_s > out.duration_s) {
+    fail(dt_src,
+         formatNumber(out.dt_s) + " s is longer than the duration " + formatNumber(out.duration_s) + " s");
+  }
+  const double ratio = out.duration_s / out.dt_s;
+  if (!(ratio <= static_cast<double>(kMaxSamples))) {
+    // About 600 bytes per trace row and 40 us of CVODE per sample.
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << formatNumber(out.duration_s) << " s at a step of " << formatNumber(out.dt_s) << " s is ";
+    if (std::isfinite(ratio * 600.0)) {
+      msg << ratio << " samples (a trace of about " << ratio * 600.0 / 1e9 << " GB and about "
+          << ratio * 40e-6 / 3600.0 << " h of simulation)";
+    } else {
+      msg << "too many samples to count";
+    }
+    msg << "; the limit is " << kMaxSamples << " samples";
+    fail(dt_src, msg.str());
+  }
+
+  if (!out.reference_given) {
+    out.reference_path = defaultReferencePath();
+    if (out.reference_path.empty()) {
+      fail(Source{"", 0, "reference"},
+           "no default reference data found (looked in <exe>/../share/fingersmc/ and the source tree's "
+           "data/); give --reference PATH");
+    }
+  }
+  return ParseOutcome::run;
+}
+
+}  // namespace finger_sim

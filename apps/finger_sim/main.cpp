@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// finger_sim: runs the paper scenario (spec 7) or a variant of it, writes
+// the trace CSV and prints a summary (issue 4). Every error is caught here:
+// exit 0 on success, 2 for bad input (one line naming the flag, file, line
+// or field), 1 when the simulation or the writing fails.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+#include "cli_options.hpp"
+#include "fingersmc/io/reference_csv.hpp"
+#include "fingersmc/io/reference_fit.hpp"
+#include "fingersmc/sim/scenario.hpp"
+#include "fingersmc/sim/simulation_error.hpp"
+#include "summary.hpp"
+#include "trace_writer.hpp"
+
+namespace {
+
+namespace sim = fingersmc::sim;
+using finger_sim::CliOptions;
+using finger_sim::UsageError;
+
+/// The flag that sets a field of ScenarioOptions (ScenarioOptions::validate's
+/// names), so that a value the simulator refuses is reported as the user
+/// typed it.
+const char* flagOfField(const std::string& field) {
+  struct Map {
+    const char* prefix;
+    const char* flag;
+  };
+  static const Map kMap[] = {
+      {"duration_s", "--duration"},
+      {"dt_s", "--dt"},
+      {"smc.lambda_per_s", "--lambda"},
+      {"smc.gamma_per_s", "--gamma"},
+      {"smc.filter_tau_s", "--filter-tau"},
+      {"smc.dt_s", "--dt"},
+      {"smc_model.lambda_per_s", "--lambda"},
+      {"smc_model.gamma_per_s", "--gamma"},
+      {"model_scale", "--model-scale"},
+      {"plant.fault.mu_Nm", "--fault-mu"},
+      {"plant.fault.time_s", "--fault-time"},
+      {"plant.params.gravity_mps2", "--gravity"},
+      {"plant.rtol", "--rtol"},
+      {"plant.atol", "--atol"},
+      {"controller", "--controller"},
+      {"reference", "--reference"},
+  };
+  for (const Map& m : kMap) {
+    if (field.rfind(m.prefix, 0) == 0) return m.flag;
+  }
+  return nullptr;
+}
+
+sim::ScenarioOptions scenarioOf(const CliOptions& c,
+                                const fingersmc::PolynomialReference<double>& reference) {
+  sim::ScenarioOptions o = sim::defaultScenario(reference);
+  o.duration_s = c.duration_s;
+  o.dt_s = c.dt_s;
+  o.max_samples = finger_sim::kMaxSamples;
+  o.smc.lambda_per_s = c.lambda_per_s;
+  o.smc.gamma_per_s = c.gamma_per_s;
+  o.smc.filter_tau_s = c.filter_tau_s;
+  o.smc.filter_start = c.init_ueq == finger_sim::FilterStartKind::gravity ? fingersmc::FilterStart::gravity
+                                                                          : fingersmc::FilterStart::zero;
+  // The model-based SMC shares the paper controller's Lambda and Gamma
+  // (the parser refuses these flags for ctc and pid).
+  o.smc_model.lambda_per_s = c.lambda_per_s;
+  o.smc_model.gamma_per_s = c.gamma_per_s;
+  o.model_scale = c.model_scale;
+  // The controller's model copies the plant's (spec 7), gravity included.
+  o.plant.params.gravity_mps2 = c.gravity_mps2;
+  switch (c.controller) {
+    case finger_sim::ControllerKind::smc:
+      o.controller = sim::ControllerKind::smc;
+      break;
+    case finger_sim::ControllerKind::smc_model:
+      o.controller = sim::ControllerKind::smc_model;
+      break;
+    case finger_sim::ControllerKind::ctc:
+      o.controller = sim::ControllerKind::ctc;
+      break;
+    case finger_sim::ControllerKind::pid:
+      o.controller = sim::ControllerKind::pid;
+      break;
+  }
+  o.plant.integrator =
+      c.integrator == finger_sim::IntegratorKind::cvode ? sim::Integrator::cvode : sim::Integrator::erk;
+  if (c.rtol) o.plant.rtol = *c.rtol;
+  if (c.atol) o.plant.atol = *c.atol;
+  o.plant.fault.enabled = c.fault_enabled;
+  o.plant.fault.mu_Nm = c.fault_mu_Nm;
+  o.plant.fault.time_s = c.fault_time_s;
+  o.plant.fault.model =
+      c.friction == finger_sim::FrictionKind::exact ? sim::FrictionModel::exact : sim::FrictionModel::tanh;
+  return o;
+}
+
+/// The first issue of a failed validation as one line naming its flag.
+[[noreturn]] void reportInvalid(const fingersmc::ValidationReport& report) {
+  const fingersmc::ValidationIssue& v = report[0];
+  const std::string field = v.field;
+  if (field == "controller") {
+    // The value is the enum's number, of no use to the user.
+    throw UsageError(std::string("--controller: ") + v.problem);
+  }
+  const char* flag = flagOfField(field);
+  std::string line = flag ? std::string(flag) + ": " : "scenario field '" + field + "': ";
+  if (v.index >= 0) line += "value " + std::to_string(v.index + 1) + " ";
+  char num[32];
+  line +=
+      std::string(v.problem) + " (got " + std::string(num, finger_sim::formatShortest(num, v.value)) + ")";
+  if (report.total() > 1) line += " (and " + std::to_string(report.total() - 1) + " more)";
+  throw UsageError(line);
+}
+
+finger_sim::TraceRow traceRowOf(const sim::TraceRow& r) {
+  finger_sim::TraceRow out{};
+  std::size_t k = 0;
+  out[k++] = r.t_s;
+  auto put3 = [&](const fingersmc::JointVector<double>& v) {
+    for (int i = 0; i < 3; ++i) out[k++] = v(i);
+  };
+  put3(r.theta_ref);
+  put3(r.theta);
+  put3(r.omega);
+  put3(r.sigma);
+  put3(r.u);
+  put3(r.u_eq_hat);
+  put3(r.forces.flexor);
+  put3(r.forces.extensor);
+  out[k++] = r.tip_m(0);
+  out[k++] = r.tip_m(1);
+  out[k++] = r.tau_fault_2_Nm;
+  return out;
+}
+
+int run(int argc, char** argv) {
+  CliOptions cli;
+  if (finger_sim::parseCommandLine(argc, argv, cli) == finger_sim::ParseOutcome::exit_success) return 0;
+  finger_sim::installInterruptCleanup();
+
+  const fingersmc::io::ReferenceData data = fingersmc::io::readReferenceCsv(cli.reference_path);
+  const fingersmc::io::ReferenceFit fit = fingersmc::io::fitReference(data, cli.fit_order);
+
+  const sim::ScenarioOptions options = scenarioOf(cli, fit.polynomial);
+  // A controller the build lacks is refused by validate() as "controller".
+  const fingersmc::ValidationReport report = sim::ScenarioOptions::validate(options);
+  if (!report.ok()) reportInvalid(report);
+
+  // Opened before the run: a bad --out fails at once, not after the run.
+  finger_sim::TraceWriter writer(cli.out_path, "--out");
+  const double fault_from_s =
+      cli.fault_enabled && cli.fault_mu_Nm > 0.0 ? cli.fault_time_s : std::numeric_limits<double>::infinity();
+  sim::TrackingAccumulator tracking(fault_from_s);
+
+  const auto start = std::chrono::steady_clock::now();
+  const sim::ScenarioResult result = sim::runScenario(options, [&](const sim::TraceRow& row) {
+    writer.write(traceRowOf(row));
+    tracking.add(row);
+  });
+  writer.commit();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (!cli.quiet) {
+    finger_sim::RunFacts facts;
+    facts.cli = &cli;
+    facts.options = &options;
+    facts.reference_samples = static_cast<long>(data.t_s.size());
+    facts.fit_rms_residual_rad = fit.rms_residual_rad;
+    facts.fault_from_s = fault_from_s;
+    facts.rows_written = writer.rows();
+    facts.wall_time_s = wall_s;
+    finger_sim::printSummary(std::cout, facts, result, tracking.summary());
+  }
+  return 0;
+}
+
+int fail(int status, const std::string& what) {
+  std::string line = what;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::fprintf(stderr, "finger_sim: %s\n", line.c_str());
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Every exception ends here; the writer's destructor has already removed
+  // its temporary file, so nothing partial is left and nothing overwritten.
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& e) {
+    return fail(2, e.what());
+  } catch (const fingersmc::io::InputError& e) {
+    return fail(2, e.what());
+  } catch (const finger_sim::OutputPathError& e) {
+    return fail(2, e.what());
+  } catch (const sim::SimulationError& e) {
+    return fail(1, std::string("simulation failed: ") + e.what());
+  } catch (const finger_sim::OutputWriteError& e) {
+    return fail(1, e.what());
+  } catch (const std::invalid_argument& e) {
+    // The runner refused its options although they validated above.
+    return fail(2, e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(1, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(1, e.what());
+  } catch (...) {
+    return fail(1, "unknown error");
+  }
+}

@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sweep_csv.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+namespace finger_sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+void put(std::string& s, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round trip
+  s.append(buf, r.ptr);
+  s += ',';
+}
+template <class Int>
+void putInt(std::string& s, Int v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  s.append(buf, r.ptr);
+  s += ',';
+}
+void put3(std::string& s, const fingersmc::JointVector<double>& v) {
+  for (int i = 0; i < fingersmc::kJoints; ++i) put(s, v(i));
+}
+void names3(std::string& s, const char* stem) {
+  for (int i = 1; i <= fingersmc::kJoints; ++i) s += std::string(stem) + "_" + std::to_string(i) + ",";
+}
+
+}  // namespace
+
+std::string csvHeader() {
+  std::string s = "run,run_seed,controller,";
+  names3(s, "mass_scale");
+  names3(s, "inertia_scale");
+  names3(s, "length_scale");
+  names3(s, "viscous_scale");
+  s += "fault_mu_Nm,fault_time_s,angle_noise_std_rad,rate_noise_std_rad_s,angle_quantum_rad,delay,force_limit_N,"
+       "status,";
+  names3(s, "max_error_deg");
+  names3(s, "rms_error_deg");
+  names3(s, "max_error_after_fault_deg");
+  names3(s, "peak_flexor_N");
+  names3(s, "peak_extensor_N");
+  s += "within_bounds,controller_faults,clipped_samples,steps,rhs_evals,error_test_failures,root_events,"
+       "stick_events,slip_events,max_steps_in_sample";
+  return s;
+}
+
+std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controller) {
+  std::string s;
+  s.reserve(640);
+  putInt(s, row.run);
+  putInt(s, row.draw.run_seed);
+  s += fingersmc::sim::toString(controller);
+  s += ',';
+  put3(s, row.draw.mass_scale);
+  put3(s, row.draw.inertia_scale);
+  put3(s, row.draw.length_scale);
+  put3(s, row.draw.viscous_scale);
+  put(s, row.draw.fault_mu_Nm);
+  put(s, row.draw.fault_time_s);
+  put(s, row.draw.angle_noise_std_rad);
+  put(s, row.draw.rate_noise_std_rad_s);
+  put(s, row.draw.angle_quantum_rad);
+  putInt(s, row.draw.delay ? 1 : 0);
+  put(s, row.draw.force_limit_N);
+  s += row.status;
+  s += ',';
+  put3(s, row.summary.max_error_deg);
+  put3(s, row.summary.rms_error_deg);
+  put3(s, row.summary.max_error_after_fault_deg);
+  put3(s, row.summary.peak_flexor_N);
+  put3(s, row.summary.peak_extensor_N);
+  putInt(s, row.within_bounds ? 1 : 0);
+  putInt(s, row.controller_faults);
+  putInt(s, row.clipped_samples);
+  const fingersmc::sim::SolverStats& st = row.stats;
+  for (long v : {st.steps, st.rhs_evals, st.error_test_failures, st.root_events, st.stick_events, st.slip_events,
+                 st.max_steps_in_sample}) {
+    putInt(s, v);
+  }
+  s.pop_back();  // the last comma
+  return s;
+}
+
+AtomicOutputFile::~AtomicOutputFile() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    std::remove(temp_path_.c_str());
+  }
+}
+
+void AtomicOutputFile::open(const std::string& path) {
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) throw UsageError("--out: '" + path + "' is a directory");
+  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(folder, ec)) {
+    throw UsageError("--out: the folder '" + folder.string() + "' does not exist");
+  }
+  path_ = path;
+  temp_path_ = path + ".tmp." + std::to_string(::getpid());
+  file_ = std::fopen(temp_path_.c_str(), "wb");
+  if (file_ == nullptr) {
+    const int err = errno;
+    throw UsageError("--out: cannot write in '" + folder.string() + "': " + std::strerror(err));
+  }
+}
+
+void AtomicOutputFile::commit(const std::string& text) {
+  const bool written = std::fwrite(text.data(), 1, text.size(), file_) == text.size();
+  const bool flushed = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  const int err = errno;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!written || !flushed || !closed) {
+    std::remove(temp_path_.c_str());
+    throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(err));
+  }
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    const int rerr = errno;
+    std::remove(temp_path_.c_str());
+    throw std::runtime_error("cannot rename '" + temp_path_ + "' to '" + path_ + "': " + std::strerror(rerr));
+  }
+}
+
+}  // namespace finger_sweep

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sweep_runner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "fingersmc/sim/simulation_error.hpp"
+
+namespace finger_sweep {
+namespace {
+namespace sim = fingersmc::sim;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
+                                    const fingersmc::PolynomialReference<double>& reference, const RunDraw& draw) {
+  sim::ScenarioOptions o = sim::defaultScenario(reference);
+  o.duration_s = options.duration_s;
+  o.dt_s = options.dt_s;
+  o.max_samples = kMaxSamplesPerRun;
+  o.controller = options.controller;
+  o.plant.integrator = options.integrator;
+  if (options.rtol) o.plant.rtol = *options.rtol;
+  if (options.atol) o.plant.atol = *options.atol;
+
+  o.plant.fault.enabled = options.fault_enabled;
+  o.plant.fault.mu_Nm = draw.fault_mu_Nm;
+  o.plant.fault.time_s = draw.fault_time_s;
+
+  // The controller believes in a perturbed copy of the plant (issue 5).
+  // A longer link keeps its shape: its centre of mass and tendon
+  // attachment move out with it (they stay inside the link).
+  fingersmc::Params<double> model = o.plant.params;
+  model.mass_kg = model.mass_kg.cwiseProduct(draw.mass_scale);
+  model.inertia_kgm2 = model.inertia_kgm2.cwiseProduct(draw.inertia_scale);
+  model.length_m = model.length_m.cwiseProduct(draw.length_scale);
+  model.com_m = model.com_m.cwiseProduct(draw.length_scale);
+  model.attach_m = model.attach_m.cwiseProduct(draw.length_scale);
+  model.viscous_Nms = model.viscous_Nms.cwiseProduct(draw.viscous_scale);
+  o.controller_model_from_plant = false;
+  o.model_scale = 1.0;
+  o.smc.model = model;
+
+  o.measurement.angle_noise_std_rad = draw.angle_noise_std_rad;
+  o.measurement.rate_noise_std_rad_s = draw.rate_noise_std_rad_s;
+  o.measurement.angle_quantum_rad = draw.angle_quantum_rad;
+  o.measurement.one_sample_delay = draw.delay;
+  o.measurement.seed = draw.sensor_seed;
+
+  if (options.ranges.force_limited) {
+    o.allocation.max_flexor_N.setConstant(draw.force_limit_N);
+    o.allocation.max_extensor_N.setConstant(draw.force_limit_N);
+    o.drive_through_tendons = true;  // so that the limit acts on the plant
+  }
+  return o;
+}
+
+SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference, long run) {
+  SweepRow row;
+  row.run = run;
+  row.draw = drawRun(options.ranges, options.seed, static_cast<std::uint64_t>(run));
+  const double fault_time =
+      options.fault_enabled ? row.draw.fault_time_s : std::numeric_limits<double>::infinity();
+  try {
+    const sim::ScenarioOptions o = scenarioForRun(options, reference, row.draw);
+    sim::TrackingAccumulator acc(fault_time);
+    const sim::ScenarioResult result = sim::runScenario(o, [&acc](const sim::TraceRow& r) { acc.add(r); });
+    row.summary = acc.summary();
+    row.controller_faults = result.controller_faults;
+    row.clipped_samples = result.clipped_samples;
+    row.stats = result.stats;
+    row.within_bounds = (row.summary.max_error_deg.array() <= options.bounds_deg.array()).all();
+    return row;
+  } catch (const sim::SimulationError& e) {
+    row.status = e.flagName().empty() ? "simulation_error" : e.flagName();
+  } catch (const std::invalid_argument&) {
+    row.status = "invalid_options";
+  } catch (const std::exception&) {
+    row.status = "error";
+  }
+  // A run that did not finish: no errors to report (NaN, never 0).
+  for (fingersmc::JointVector<double>* v :
+       {&row.summary.max_error_deg, &row.summary.rms_error_deg, &row.summary.max_error_after_fault_deg,
+        &row.summary.rms_error_after_fault_deg, &row.summary.peak_flexor_N, &row.summary.peak_extensor_N}) {
+    v->setConstant(kNaN);
+  }
+  row.within_bounds = false;
+  return row;
+}
+
+std::vector<SweepRow> runSweep(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference,
+                               const ProgressFn& progress) {
+  const long n = options.runs;
+  std::vector<SweepRow> rows(static_cast<std::size_t>(n));
+  std::atomic<long> next{0};
+  std::atomic<long> done{0};
+  std::mutex mutex;
+  std::condition_variable all_done;
+  // Work stealing by an atomic counter: runs differ in cost (a fault that
+  // sticks takes more steps), so static slices would leave threads idle.
+  auto worker = [&]() {
+    for (;;) {
+      const long i = next.fetch_add(1, std::memory_order_relaxed);
+      if (i >= n) return;
+      rows[static_cast<std::size_t>(i)] = runOne(options, reference, options.first_run + i);
+      if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == n) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        all_done.notify_all();
+      }
+    }
+  };
+  const int threads = static_cast<int>(std::min<long>(options.threads, n));
+  const auto start = std::chrono::steady_clock::now();
+  // With a progress report the calling thread only reports and all the
+  // runs go to the pool; without, it is one of the workers.
+  const int spawned = progress ? threads : threads - 1;
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(spawned));
+  for (int t = 0; t < spawned; ++t) pool.emplace_back(worker);
+  if (progress) {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!all_done.wait_for(lock, std::chrono::milliseconds(250),
+                              [&] { return done.load(std::memory_order_acquire) == n; })) {
+      const std::chrono::duration<double> el = std::chrono::steady_clock::now() - start;
+      progress(done.load(std::memory_order_acquire), n, el.count());
+    }
+  } else {
+    worker();
+  }
+  for (std::thread& t : pool) t.join();
+  if (progress) {
+    const std::chrono::duration<double> el = std::chrono::steady_clock::now() - start;
+    progress(n, n, el.count());
+  }
+  return rows;
+}
+
+}  // namespace finger_sweep

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Baseline: independent-joint PID with gravity feed-forward, on the same
+// interface as the paper's sliding-mode controller (the comparison the
+// paper argues for: SMC against PID under parameter variation).
+#pragma once
+
+#include <cstdint>
+
+#include "fingersmc/dynamics.hpp"
+#include "fingersmc/safety.hpp"
+#include "fingersmc/tendons.hpp"
+
+namespace fingersmc {
+
+/// Independent-joint PID, one call of step() per sample, per joint i:
+///   e_k  = th_r - th,  e'_k = th_r' - th'   (derivative on the error rate:
+///                                            measured rates, no differencing)
+///   I_k  = clamp(I_{k-1} + Ki dt e_k, -I_max, I_max)   (anti-windup clamp)
+///   u_k  = Kp e_k + I_k + Kd e'_k + G(th_k)
+/// G from the controller's own model (optional). The joints are coupled
+/// only through the plant; no mass matrix is used. When the output limit
+/// clips a joint, its integral does not grow further in that direction
+/// (conditional integration). Constant time, no heap, no exceptions.
+///
+/// The default gains were tuned for the default finger at 1 kHz by
+/// simulating the paper scenario (spec 7) with a perfect-model plant
+/// (tests/test_baselines.cpp checks the tracking they give): start from
+/// Kp_i = J_i w_i^2, Kd_i = 2 J_i w_i (critical damping of J_i alone) with
+/// J_i = M_ii at the start pose (1.5e-5, 1.2e-6, 7e-8 kg m^2) and
+/// w = (100, 130, 300) rad/s, Ki_i = 50 Kp_i (the integral follows
+/// disturbances slower than 20 ms), rounded. Raising all gains by 1.5
+/// makes the sampled loop unstable (the PIP derivative gain is the limit:
+/// its effective inertia 1 / (M^-1)_22 is 2.5e-7 kg m^2, a fifth of M_22);
+/// each joint alone tolerates about 2x. Faster loops allow higher gains.
+template <class Scalar>
+class PidController {
+ public:
+  struct Options {
+    /// Kp: proportional gains [N m / rad]. Default (0.15, 0.02, 0.006).
+    JointVector<Scalar> kp_Nm_per_rad = JointVector<Scalar>(Scalar(0.15), Scalar(0.02), Scalar(0.006));
+    /// Ki: integral gains [N m / (rad s)]. Default 50 Kp: (7.5, 1, 0.3).
+    JointVector<Scalar> ki_Nm_per_rad_s = JointVector<Scalar>(Scalar(7.5), Scalar(1), Scalar(0.3));
+    /// Kd: derivative gains on the error rate [N m s / rad]. Default
+    /// (3e-3, 3e-4, 4e-5).
+    JointVector<Scalar> kd_Nms_per_rad = JointVector<Scalar>(Scalar(3e-3), Scalar(3e-4), Scalar(4e-5));
+    /// I_max: bound on |I_k|, the integral torque [N m]. Default (1e-2,
+    /// 3e-3, 1e-3): two to four times the peak torques of the paper
+    /// scenario (5.2e-3, 1.1e-3, 2.9e-4 N m), room for a heavier or
+    /// stiffer finger than the model while bounding the windup.
+    JointVector<Scalar> integral_limit_Nm = JointVector<Scalar>(Scalar(1e-2), Scalar(3e-3), Scalar(1e-3));
+    /// Add G(th) of the model to the output. Default true.
+    bool gravity_feedforward = true;
+    /// Sampling time [s]. Default 1 ms (1 kHz, spec 7).
+    Scalar dt_s = Scalar(0.001);
+    /// The model the controller believes in (for G only).
+    Params<Scalar> model{};
+    /// Measurement plausibility bounds and output limits.
+    SafetyLimits<Scalar> safety{};
+    /// Tendon allocation used by the step() overload that returns forces.
+    AllocationOptions<Scalar> allocation{};
+  };
+
+  /// Reports each bad option by name.
+  static ValidationReport validate(const Options& o) noexcept {
+    using std::isfinite;
+    using std::isnan;
+    ValidationReport r;
+    for (int i = 0; i < kJoints; ++i) {
+      if (!isfinite(o.kp_Nm_per_rad(i)) || o.kp_Nm_per_rad(i) < Scalar(0))
+        r.add("kp_Nm_per_rad", i, "must be finite and not negative", static_cast<double>(o.kp_Nm_per_rad(i)));
+      if (!isfinite(o.ki_Nm_per_rad_s(i)) || o.ki_Nm_per_rad_s(i) < Scalar(0))
+        r.add("ki_Nm_per_rad_s", i, "must be finite and not negative", static_cast<double>(o.ki_Nm_per_rad_s(i)));
+      if (!isfinite(o.kd_Nms_per_rad(i)) || o.kd_Nms_per_rad(i) < Scalar(0))
+        r.add("kd_Nms_per_rad", i, "must be finite and not negative", static_cast<double>(o.kd_Nms_per_rad(i)));
+      if (isnan(o.integral_limit_Nm(i)) || o.integral_limit_Nm(i) < Scalar(0))
+        r.add("integral_limit_Nm", i, "must not be negative (infinity for none)",
+              static_cast<double>(o.integral_limit_Nm(i)));
+    }
+    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0))) r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
+    r.append(fingersmc::validate(o.model));
+    r.append(fingersmc::validate(o.safety));
+    r.append(fingersmc::validate(o.allocation));
+    return r;
+  }
+
+  PidController() noexcept : PidController(Options{}) {}
+
+  /// Takes the options as given; call validate(options) first when they
+  /// come from outside (invalid options give a controller that faults).
+  explicit PidController(const Options& options) noexcept
+      : options_(options), model_(options.model), valid_(validate(options).ok()) {}
+
+  const Options& options() const noexcept { return options_; }
+  const Model<Scalar>& model() const noexcept { return model_; }
+
+  /// Starts a run at tick 0 with a zero integral; the held output starts at
+  /// the gravity feed-forward G(theta0) (zero without feed-forward).
+  void reset(const JointVector<Scalar>& theta0) noexcept {
+    u_ff_ = options_.gravity_feedforward && theta0.allFinite() ? gravityVector(model_, Trig<Scalar>(theta0))
+                                                               : JointVector<Scalar>::Zero();
+    u_ = u_ff_;
+    integral_.setZero();
+    feedback_.setZero();
+    tick_ = 0;
+    fault_ = false;
+    fault_count_ = 0;
+    status_ = Status::ok;
+    started_ = true;
+  }
+
+  /// One sample: the measured state and the reference at t_k in, u_k out.
+  /// A NaN, infinite or absurd input holds the previous output (and the
+  /// integral) and raises fault().
+  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref) noexcept {
+    const Trig<Scalar> t(x.theta);
+    stepWithTrig(x, ref, t);
+    return u_;
+  }
+
+  /// step() that also turns u_k into pull-only tendon forces, sharing the
+  /// sines and cosines; on a fault the forces hold the pretension.
+  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                           TendonForces<Scalar>& forces) noexcept {
+    const Trig<Scalar> t(x.theta);
+    stepWithTrig(x, ref, t);
+    if (fault_) {
+      forces.flexor.setConstant(options_.allocation.pretension_N);
+      forces.extensor.setConstant(options_.allocation.pretension_N);
+      allocation_status_ = Status::non_finite;
+    } else {
+      allocation_status_ = allocateTendonForces(tendonMap(model_, t), u_, options_.allocation, forces);
+    }
+    return u_;
+  }
+
+  /// The feedback torque Kp e_k + I_k + Kd e'_k of the last step [N m]
+  /// (there is no sliding variable; this is zero when tracking is perfect
+  /// and no integral is needed).
+  const JointVector<Scalar>& sigma() const noexcept { return feedback_; }
+  /// The gravity feed-forward G(th_k) of the last step [N m] (zero without
+  /// feed-forward): u_k minus the feedback before the output limit.
+  const JointVector<Scalar>& uEqHat() const noexcept { return u_ff_; }
+  /// The integral torque I_k [N m].
+  const JointVector<Scalar>& integral() const noexcept { return integral_; }
+  /// u_k of the last step [N m].
+  const JointVector<Scalar>& u() const noexcept { return u_; }
+  /// True when the last step faulted (bad input or invalid options).
+  bool fault() const noexcept { return fault_; }
+  /// Number of faulted steps since reset().
+  std::uint32_t faultCount() const noexcept { return fault_count_; }
+  /// Status of the last step: ok, clipped, non_finite or invalid_argument.
+  Status status() const noexcept { return status_; }
+  /// Status of the last tendon allocation.
+  Status allocationStatus() const noexcept { return allocation_status_; }
+  /// Number of steps taken since reset(): the sample index k of the next step.
+  std::uint32_t tick() const noexcept { return tick_; }
+
+ private:
+  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t) noexcept {
+    if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
+    ++tick_;
+    if (!valid_ || !detail::plausible(options_.safety, x, ref)) {
+      fault_ = true;
+      ++fault_count_;
+      status_ = valid_ ? Status::non_finite : Status::invalid_argument;
+      if (!valid_) u_.setZero();
+      return;
+    }
+    const Options& o = options_;
+    const JointVector<Scalar> e = ref.theta - x.theta;
+    const JointVector<Scalar> de = ref.omega - x.omega;
+    const JointVector<Scalar> grown = integral_ + o.dt_s * o.ki_Nm_per_rad_s.cwiseProduct(e);
+    JointVector<Scalar> integral = grown.cwiseMin(o.integral_limit_Nm).cwiseMax(-o.integral_limit_Nm);
+    const JointVector<Scalar> u_ff =
+        o.gravity_feedforward ? gravityVector(model_, t) : JointVector<Scalar>::Zero();
+    const JointVector<Scalar> pd = o.kp_Nm_per_rad.cwiseProduct(e) + o.kd_Nms_per_rad.cwiseProduct(de);
+    JointVector<Scalar> u = u_ff + pd + integral;
+    if (!u.allFinite()) {
+      fault_ = true;
+      ++fault_count_;
+      status_ = Status::non_finite;
+      return;
+    }
+    const JointVector<Scalar> demand = u;
+    status_ = detail::clampTorque(o.safety, u);
+    if (status_ == Status::clipped) {
+      // Conditional integration: a joint held at its output limit does not
+      // wind its integral further in the direction of the limit.
+      for (int i = 0; i < kJoints; ++i) {
+        const bool clipped = u(i) != demand(i);
+        const bool winding = (integral(i) - integral_(i)) * demand(i) > Scalar(0);
+        if (clipped && winding) integral(i) = integral_(i);
+      }
+    }
+    fault_ = false;
+    integral_ = integral;
+    feedback_ = pd + integral;
+    u_ff_ = u_ff;
+    u_ = u;
+  }
+
+  Options options_;
+  Model<Scalar> model_;
+  bool valid_ = false;
+  JointVector<Scalar> integral_ = JointVector<Scalar>::Zero();
+  JointVector<Scalar> feedback_ = JointVector<Scalar>::Zero();
+  JointVector<Scalar> u_ff_ = JointVector<Scalar>::Zero();
+  JointVector<Scalar> u_ = JointVector<Scalar>::Zero();
+  std::uint32_t tick_ = 0;
+  std::uint32_t fault_count_ = 0;
+  bool fault_ = false;
+  bool started_ = false;
+  Status status_ = Status::ok;
+  Status allocation_status_ = Status::ok;
+};
+
+}  // namespace fingersmc

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The simulated finger (host only): paper eq. (1) integrated by SUNDIALS
+// CVODE or ARKODE between control samples, with the PIP Coulomb friction
+// fault of paper eq. (17) and real stick-slip (spec 3). SUNDIALS stays
+// behind a pimpl: no SUNDIALS type appears in this header.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "fingersmc/params.hpp"
+#include "fingersmc/sim/simulation_error.hpp"
+#include "fingersmc/status.hpp"
+#include "fingersmc/types.hpp"
+
+namespace fingersmc::sim {
+
+/// Which SUNDIALS integrator advances the plant between samples.
+enum class Integrator : std::uint8_t {
+  cvode,  ///< CVODE (variable order, variable step): the reference path (default)
+  erk,    ///< ARKODE ERKStep with the Dormand-Prince 5(4) table: the fast path for sweeps
+};
+
+/// CVODE's linear multistep method and nonlinear solver.
+enum class CvodeMethod : std::uint8_t {
+  adams_functional,  ///< Adams-Moulton with fixed-point iteration (default: the plant is not stiff)
+  bdf_newton,        ///< BDF with Newton iteration, dense direct solver, difference-quotient Jacobian
+};
+
+/// Model of the PIP friction fault.
+enum class FrictionModel : std::uint8_t {
+  /// Coulomb friction with real stick-slip (spec 3): -mu sign(th2') while
+  /// sliding; while stuck th2' is exactly 0 and the friction is the holding
+  /// torque f as long as |f| <= mu. Events located by root finding (default).
+  exact,
+  /// Regularized: tau_d,2 = -mu tanh(th2' / tanh_rate_scale_rad_s). No
+  /// events; stiff for small rate scales. For comparison with other codes.
+  tanh,
+};
+
+/// The PIP friction fault (paper eq. (17), spec 3 and 7).
+struct FaultOptions {
+  /// Switch the fault on at all. Default true (the paper scenario).
+  bool enabled = true;
+  /// mu: Coulomb (and static) friction torque at the PIP [N m]. Default
+  /// 5e-4 (spec 7: half the peak PIP torque of the fault-free run).
+  double mu_Nm = 5e-4;
+  /// t_fault: time the friction switches on [s]; it acts on [t_fault, inf).
+  /// Default 0.5 (paper). A stop/restart point of the integrator.
+  double time_s = 0.5;
+  /// Friction model. Default exact stick-slip.
+  FrictionModel model = FrictionModel::exact;
+  /// Rate scale of the tanh model [rad/s]. Default 0.01 rad/s: the
+  /// friction reaches 76% of mu at 0.01 rad/s (0.57 deg/s). Smaller is
+  /// closer to Coulomb but stiffer (slope mu / scale acts as a viscous term).
+  double tanh_rate_scale_rad_s = 0.01;
+};
+
+/// Options of the plant simulator.
+struct PlantOptions {
+  /// Physical parameters of the simulated finger (spec 2). Default Table 1.
+  Params<double> params{};
+  /// Integrator. Default CVODE (the reference path).
+  Integrator integrator = Integrator::cvode;
+  /// CVODE method. Default Adams with functional iteration (measured
+  /// fastest on this loop, see docs/performance.md of the report).
+  CvodeMethod cvode_method = CvodeMethod::adams_functional;
+  /// Relative tolerance. Default 1e-8: on the paper scenario CVODE
+  /// Adams then stays within 1.2e-9 rad of a run at rtol 1e-12 (ERK
+  /// within 1.3e-10 rad); measured figures in docs/performance.md.
+  double rtol = 1e-8;
+  /// Absolute tolerance on every state component (rad, rad/s; J for the
+  /// energy-accounting states). Default 1e-9 (rates are of order 1 rad/s,
+  /// so it rarely binds; 1e-11 costs 3% more steps for no accuracy).
+  double atol = 1e-9;
+  /// Limit of internal steps per sample interval before the integrator
+  /// gives up (SimulationError, CV_TOO_MUCH_WORK / ARK_TOO_MUCH_WORK).
+  /// Default 5000 (a sample normally needs 5 to 30).
+  long max_steps_per_sample = 5000;
+  /// ERK: start each sample with the previous sample's last step size as
+  /// the initial step (instead of ARKODE's estimate). Default true: 9.4
+  /// instead of 13.8 steps per sample at rtol 1e-8.
+  bool erk_step_hint = true;
+  /// CVODE: the same hint. Default false: CVODE restarts at order 1, and
+  /// the hint raised nonlinear failures (2 to 1231) and right-hand sides
+  /// per sample (46 to 54) on the paper scenario.
+  bool cvode_step_hint = false;
+  /// Integrate the work of the input, the viscous friction and the fault
+  /// as three extra states (energy(); for energy-balance checks). Default
+  /// false: it adds error-controlled states and so changes the steps.
+  bool energy_accounting = false;
+  /// The PIP friction fault.
+  FaultOptions fault{};
+
+  /// Reports each bad field by name ("rtol", "fault.mu_Nm", and the
+  /// Params' own names prefixed with "params.").
+  static ValidationReport validate(const PlantOptions& o);
+};
+
+/// Counters of the integrator, summed over every sample and restart.
+struct SolverStats {
+  long samples = 0;              ///< calls of advance()
+  long steps = 0;                ///< internal integrator steps
+  long rhs_evals = 0;            ///< right-hand-side evaluations (excluding Jacobian differencing)
+  long error_test_failures = 0;  ///< rejected steps (local error test)
+  long nonlinear_failures = 0;   ///< nonlinear solver convergence failures (CVODE)
+  long jacobian_evals = 0;       ///< Jacobian evaluations (CVODE BDF/Newton)
+  long root_events = 0;          ///< roots located (stop or breakaway events)
+  long stick_events = 0;         ///< transitions into sticking (incl. at sample boundaries)
+  long slip_events = 0;          ///< transitions from sticking to sliding (breakaway)
+  long restarts = 0;             ///< integrator (re)initializations
+  long max_steps_in_sample = 0;  ///< most internal steps taken in one sample interval
+};
+
+/// Work done on the finger since reset(), when PlantOptions::energy_accounting
+/// is on [J]. Energy balance: (T + V)(t) - (T + V)(t0) = input_work_J
+/// + fault_work_J - viscous_loss_J.
+struct EnergyAccount {
+  double input_work_J = 0;    ///< integral of u . th'
+  double viscous_loss_J = 0;  ///< integral of sum b_i th_i'^2 (>= 0)
+  double fault_work_J = 0;    ///< integral of tau_d . th' (<= 0: friction dissipates)
+};
+
+/// Phase of the PIP joint under the fault.
+enum class PipPhase : std::uint8_t {
+  no_fault,  ///< before t_fault, or fault disabled
+  sliding,   ///< fault on, th2' != 0 (or tanh model)
+  stuck,     ///< fault on, th2' exactly 0, holding torque within mu
+};
+
+/// The simulated finger. Between samples the input u is held constant
+/// (spec 5) and the integrator is restarted at every sample, so a jump of
+/// u is never smoothed over. Not copyable (owns SUNDIALS memory), movable.
+/// advance() does not allocate per sample (N_Vectors are reused).
+class Plant {
+ public:
+  /// Throws std::invalid_argument naming the bad fields when the options
+  /// do not validate. The plant starts at rest at theta = 0, t = 0.
+  explicit Plant(const PlantOptions& options);
+  ~Plant();
+  Plant(Plant&&) noexcept;
+  Plant& operator=(Plant&&) noexcept;
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  const PlantOptions& options() const noexcept;
+
+  /// Restarts at state x0 and time t0 [s]; clears stats and energy.
+  /// Throws std::invalid_argument for a non-finite x0 or t0.
+  void reset(const JointState<double>& x0, double t0_s = 0.0);
+
+  /// Integrates from time() to t_next_s (> time()) with u [N m] held
+  /// constant, stopping exactly at t_next (and at t_fault, and at every
+  /// stick/slip event in between). Throws SimulationError if the
+  /// integrator fails, std::invalid_argument for t_next <= time() or a
+  /// non-finite u. On return time() == t_next_s exactly.
+  void advance(double t_next_s, const JointVector<double>& u);
+
+  /// State at time() [rad, rad/s]. While stuck, omega(1) is exactly 0.0.
+  const JointState<double>& state() const noexcept;
+  /// Current time [s].
+  double time() const noexcept;
+  /// tau_d,2 [N m] acting now with the last input: 0 before t_fault,
+  /// -mu sign(th2') while sliding (-mu tanh(.) for the tanh model), the
+  /// holding torque f while stuck.
+  double faultTorque() const noexcept;
+  /// tau_d,2 [N m] that would act right after now if the input became u
+  /// (a stuck joint may break away under the new u). This is the value a
+  /// trace row k pairs with u_k.
+  double faultTorque(const JointVector<double>& u) const noexcept;
+  /// True while the PIP is stuck.
+  bool stuck() const noexcept;
+  /// Phase of the PIP now.
+  PipPhase phase() const noexcept;
+  /// Counters since the last reset().
+  const SolverStats& stats() const noexcept;
+  /// Work terms since the last reset() (zero unless energy_accounting).
+  EnergyAccount energy() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Short stable names: "cvode"/"erk", "adams_functional"/"bdf_newton",
+/// "exact"/"tanh" (for CLI flags, summaries and config files).
+const char* toString(Integrator v) noexcept;
+const char* toString(CvodeMethod v) noexcept;
+const char* toString(FrictionModel v) noexcept;
+const char* toString(PipPhase v) noexcept;
+
+}  // namespace fingersmc::sim

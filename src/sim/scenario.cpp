@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The sampled loop of spec 5 and 7: controller at t_k = k dt (an integer
+// tick, never accumulated time), plant held at u_k on [t_k, t_k+1).
+#include "fingersmc/sim/scenario.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <variant>
+
+#include "fingersmc/kinematics.hpp"
+
+namespace fingersmc::sim {
+
+const char* toString(ControllerKind k) noexcept {
+  switch (k) {
+    case ControllerKind::smc:
+      return "smc";
+    case ControllerKind::smc_model:
+      return "smc-model";
+    case ControllerKind::ctc:
+      return "ctc";
+    case ControllerKind::pid:
+      return "pid";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+/// The controller model of a run: the plant's parameters (spec 7) or the
+/// controller's own, masses and inertias times K (the mismatch option).
+Params<double> controllerModel(const ScenarioOptions& o, const Params<double>& own) {
+  Params<double> p = o.controller_model_from_plant ? o.plant.params : own;
+  p.mass_kg *= o.model_scale;
+  p.inertia_kgm2 *= o.model_scale;
+  return p;
+}
+
+/// The selected controller's options with the scenario's dt, controller
+/// model and allocation put in.
+template <class Options>
+Options effectiveOptions(const ScenarioOptions& o, const Options& own) {
+  Options c = own;
+  c.dt_s = o.dt_s;
+  c.allocation = o.allocation;
+  c.model = controllerModel(o, own.model);
+  return c;
+}
+
+void validateReference(ValidationReport& r, const PolynomialReference<double>& ref) {
+  if (ref.order < 0 || ref.order > PolynomialReference<double>::kMaxOrder)
+    r.add("reference.order", -1, "must be in [0, 10]", static_cast<double>(ref.order));
+  if (!std::isfinite(ref.t_begin_s)) r.add("reference.t_begin_s", -1, "must be finite", ref.t_begin_s);
+  if (!std::isfinite(ref.t_end_s) || !(ref.t_end_s >= ref.t_begin_s))
+    r.add("reference.t_end_s", -1, "must be finite and not before t_begin_s", ref.t_end_s);
+  if (!std::isfinite(ref.t_mid_s)) r.add("reference.t_mid_s", -1, "must be finite", ref.t_mid_s);
+  if (!std::isfinite(ref.half_span_s) || !(ref.half_span_s > 0.0))
+    r.add("reference.half_span_s", -1, "must be positive and finite", ref.half_span_s);
+  for (int i = 0; i < kJoints; ++i) {
+    for (double c : ref.coeffs[static_cast<std::size_t>(i)]) {
+      if (!std::isfinite(c)) {
+        r.add("reference.coeffs", i, "must be finite", c);
+        break;
+      }
+    }
+  }
+}
+
+/// The controllers a run can hold; std::visit dispatches without virtual
+/// calls (no virtual function on the control path).
+using AnyController = std::variant<SlidingModeController<double>, ModelSlidingModeController<double>,
+                                   ComputedTorqueController<double>, PidController<double>>;
+
+AnyController makeController(const ScenarioOptions& o) {
+  switch (o.controller) {
+    case ControllerKind::smc:
+      return AnyController(std::in_place_type<SlidingModeController<double>>, effectiveOptions(o, o.smc));
+    case ControllerKind::smc_model:
+      return AnyController(std::in_place_type<ModelSlidingModeController<double>>,
+                           effectiveOptions(o, o.smc_model));
+    case ControllerKind::ctc:
+      return AnyController(std::in_place_type<ComputedTorqueController<double>>, effectiveOptions(o, o.ctc));
+    case ControllerKind::pid:
+      return AnyController(std::in_place_type<PidController<double>>, effectiveOptions(o, o.pid));
+  }
+  throw std::invalid_argument("controller: unknown kind");
+}
+
+/// Validates the selected controller's effective options under `prefix`;
+/// the allocation, dt and (when copied from the plant) model are reported
+/// under their own names already.
+template <class Controller>
+void validateController(ValidationReport& r, const ScenarioOptions& o,
+                        const typename Controller::Options& own, const char* prefix, bool dt_ok) {
+  typename Controller::Options c = own;
+  c.dt_s = dt_ok ? o.dt_s : 1e-3;
+  c.allocation = AllocationOptions<double>{};
+  const bool model_reported = o.controller_model_from_plant && !fingersmc::validate(o.plant.params).ok();
+  const bool scale_ok = std::isfinite(o.model_scale) && o.model_scale > 0.0;
+  c.model = model_reported || !scale_ok ? Params<double>{} : controllerModel(o, own.model);
+  appendPrefixed(r, Controller::validate(c), prefix);
+}
+
+/// Controllers whose sigma() is the sliding variable of spec 5.
+template <class C>
+struct HasSlidingVariable : std::false_type {};
+template <>
+struct HasSlidingVariable<SlidingModeController<double>> : std::true_type {};
+template <>
+struct HasSlidingVariable<ModelSlidingModeController<double>> : std::true_type {};
+
+}  // namespace
+
+ValidationReport ScenarioOptions::validate(const ScenarioOptions& o) {
+  ValidationReport r;
+  const bool dur_ok = std::isfinite(o.duration_s) && o.duration_s > 0.0;
+  const bool dt_ok = std::isfinite(o.dt_s) && o.dt_s > 0.0;
+  if (!dur_ok) r.add("duration_s", -1, "must be positive and finite", o.duration_s);
+  if (!dt_ok) r.add("dt_s", -1, "must be positive and finite", o.dt_s);
+  if (o.max_samples < 1) r.add("max_samples", -1, "must be at least 1", static_cast<double>(o.max_samples));
+  if (dur_ok && dt_ok && o.max_samples >= 1) {
+    const double ratio = o.duration_s / o.dt_s;
+    if (!(ratio <= static_cast<double>(o.max_samples)))
+      r.add("duration_s", -1, "needs more samples (duration_s / dt_s) than max_samples", ratio);
+  }
+  if (!std::isfinite(o.model_scale) || !(o.model_scale > 0.0))
+    r.add("model_scale", -1, "must be positive and finite", o.model_scale);
+  validateReference(r, o.reference);
+  if (!o.start_on_reference) {
+    if (!o.initial_state.theta.allFinite()) r.add("initial_state.theta", -1, "must be finite", 0.0);
+    if (!o.initial_state.omega.allFinite()) r.add("initial_state.omega", -1, "must be finite", 0.0);
+  }
+  const ValidationReport plant = PlantOptions::validate(o.plant);
+  appendPrefixed(r, plant, "plant.");
+  appendPrefixed(r, fingersmc::validate(o.allocation), "allocation.");
+  appendPrefixed(r, MeasurementOptions::validate(o.measurement), "measurement.");
+  switch (o.controller) {
+    case ControllerKind::smc:
+      validateController<SlidingModeController<double>>(r, o, o.smc, "smc.", dt_ok);
+      break;
+    case ControllerKind::smc_model:
+      validateController<ModelSlidingModeController<double>>(r, o, o.smc_model, "smc_model.", dt_ok);
+      break;
+    case ControllerKind::ctc:
+      validateController<ComputedTorqueController<double>>(r, o, o.ctc, "ctc.", dt_ok);
+      break;
+    case ControllerKind::pid:
+      validateController<PidController<double>>(r, o, o.pid, "pid.", dt_ok);
+      break;
+    default:
+      r.add("controller", -1, "is not a known controller kind",
+            static_cast<double>(static_cast<int>(o.controller)));
+  }
+  return r;
+}
+
+ScenarioOptions defaultScenario(const PolynomialReference<double>& reference) {
+  ScenarioOptions o;
+  o.reference = reference;
+  return o;
+}
+
+long sampleCount(const ScenarioOptions& o) noexcept {
+  // The 1e-9 guard keeps 0.96 / 0.001 = 959.9999... from giving 961 rows
+  // of 960 intervals plus one.
+  const double ratio = o.duration_s / o.dt_s;
+  if (!(ratio > 0.0) || !std::isfinite(ratio)) return 0;
+  const long n = static_cast<long>(std::ceil(ratio - 1e-9));
+  return n < 1 ? 1 : n;
+}
+
+ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
+  const ValidationReport r = ScenarioOptions::validate(o);
+  if (!r.ok()) throw std::invalid_argument("invalid scenario: " + describe(r));
+  const long n_samples = sampleCount(o);
+
+  AnyController controller = makeController(o);
+  Plant plant(o.plant);
+  const Model<double> plant_model(o.plant.params);  // tip position and R(th) of the real finger
+  Sensor sensor(o.measurement);
+
+  JointState<double> x0 = o.initial_state;
+  if (o.start_on_reference) {
+    x0.theta = o.reference.evaluate(0.0).theta;  // spec 7: th(0) = th_r(0), at rest
+    x0.omega.setZero();
+  }
+  plant.reset(x0, 0.0);
+
+  ScenarioResult result;
+  const auto wall_start = std::chrono::steady_clock::now();
+  TraceRow row;
+  for (long k = 0; k <= n_samples; ++k) {
+    const double t_k = static_cast<double>(k) * o.dt_s;  // spec 7: integer tick
+    const JointState<double>& x = plant.state();
+    const JointState<double> seen = sensor.measure(x);
+    const ReferenceSample<double> ref = o.reference.evaluate(t_k);
+    JointVector<double> u;
+    std::visit(
+        [&](auto& c) {
+          using C = std::decay_t<decltype(c)>;
+          if (k == 0) c.reset(seen.theta);
+          u = c.step(seen, ref, row.forces);
+          if constexpr (HasSlidingVariable<C>::value) {
+            row.sigma = c.sigma();
+          } else {
+            // No sliding variable: spec 5's sigma with the SMC's slopes, for comparison.
+            row.sigma = o.smc.lambda_per_s.cwiseProduct(ref.theta - seen.theta) + (ref.omega - seen.omega);
+          }
+          row.u_eq_hat = c.uEqHat();
+          if (c.status() == Status::clipped || c.allocationStatus() == Status::clipped)
+            ++result.clipped_samples;
+          result.controller_faults = c.faultCount();
+        },
+        controller);
+    const Trig<double> trig(x.theta);
+    const JointVector<double> input =
+        o.drive_through_tendons ? tendonMap(plant_model, trig).jointTorques(row.forces) : u;
+    row.t_s = t_k;
+    row.theta_ref = ref.theta;
+    row.theta = x.theta;
+    row.omega = x.omega;
+    row.u = u;
+    row.tip_m = fingertipPosition(plant_model, trig);
+    row.tau_fault_2_Nm = plant.faultTorque(input);
+    sink(row);
+    ++result.row_count;
+    if (k < n_samples) plant.advance(static_cast<double>(k + 1) * o.dt_s, input);
+  }
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.stats = plant.stats();
+  result.simulated_time_s = static_cast<double>(n_samples) * o.dt_s;
+  return result;
+}
+
+ScenarioResult runScenario(const ScenarioOptions& o) {
+  std::vector<TraceRow> rows;
+  const long n = sampleCount(o);
+  if (n > 0 && n < o.max_samples) rows.reserve(static_cast<std::size_t>(n) + 1);
+  ScenarioResult result = runScenario(o, [&rows](const TraceRow& row) { rows.push_back(row); });
+  result.rows = std::move(rows);
+  return result;
+}
+
+void TrackingAccumulator::add(const TraceRow& row) noexcept {
+  const JointVector<double> e = (row.theta_ref - row.theta) * kRadToDeg;
+  s_.max_error_deg = s_.max_error_deg.cwiseMax(e.cwiseAbs());
+  sum_sq_ += e.cwiseAbs2();
+  ++s_.rows;
+  if (row.t_s >= fault_time_s_) {
+    s_.max_error_after_fault_deg = s_.max_error_after_fault_deg.cwiseMax(e.cwiseAbs());
+    sum_sq_after_ += e.cwiseAbs2();
+    ++s_.rows_after_fault;
+  }
+  s_.peak_flexor_N = s_.peak_flexor_N.cwiseMax(row.forces.flexor);
+  s_.peak_extensor_N = s_.peak_extensor_N.cwiseMax(row.forces.extensor);
+}
+
+TrackingSummary TrackingAccumulator::summary() const noexcept {
+  TrackingSummary s = s_;
+  if (s.rows > 0) s.rms_error_deg = (sum_sq_ / static_cast<double>(s.rows)).cwiseSqrt();
+  if (s.rows_after_fault > 0)
+    s.rms_error_after_fault_deg = (sum_sq_after_ / static_cast<double>(s.rows_after_fault)).cwiseSqrt();
+  return s;
+}
+
+TrackingSummary summarize(const ScenarioResult& result, double fault_time_s) {
+  TrackingAccumulator acc(fault_time_s);
+  for (const TraceRow& row : result.rows) acc.add(row);
+  return acc.summary();
+}
+
+}  // namespace fingersmc::sim

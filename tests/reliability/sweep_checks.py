@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Properties of finger_sweep's output (issue 5), each able to fail:
+
+- the same seed gives the same file byte for byte with 1, 2 and 3 threads
+  (every drawn distribution switched on: model error, fault ranges, noise,
+  quantization, delay, force limits);
+- another seed gives other draws;
+- --first-run K --runs 1 reproduces row K of the sweep exactly;
+- the header is the documented one, one row per run in run order, every
+  drawn value inside its range, delay drawn at about its probability;
+- within_bounds agrees with the max errors and --bounds;
+- with no model error, no noise and the default fault, every run is the
+  paper scenario: its max errors equal finger_sim's (spec 7) to 1e-9 deg.
+
+Usage: sweep_checks.py --finger-sweep EXE --finger-sim EXE --scratch DIR
+"""
+
+import argparse
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+HEADER = ("run,run_seed,controller,mass_scale_1,mass_scale_2,mass_scale_3,inertia_scale_1,inertia_scale_2,"
+          "inertia_scale_3,length_scale_1,length_scale_2,length_scale_3,viscous_scale_1,viscous_scale_2,"
+          "viscous_scale_3,fault_mu_Nm,fault_time_s,angle_noise_std_rad,rate_noise_std_rad_s,angle_quantum_rad,"
+          "delay,force_limit_N,status,max_error_deg_1,max_error_deg_2,max_error_deg_3,rms_error_deg_1,"
+          "rms_error_deg_2,rms_error_deg_3,max_error_after_fault_deg_1,max_error_after_fault_deg_2,"
+          "max_error_after_fault_deg_3,peak_flexor_N_1,peak_flexor_N_2,peak_flexor_N_3,peak_extensor_N_1,"
+          "peak_extensor_N_2,peak_extensor_N_3,within_bounds,controller_faults,clipped_samples,steps,rhs_evals,"
+          "error_test_failures,root_events,stick_events,slip_events,max_steps_in_sample")
+
+# Every distribution on, a short run (0.6 s, so that the fault range
+# 0.2..0.5 s acts) with the fast integrator: 24 runs take about a second.
+RUNS = 24
+DRAWN = ["--runs", str(RUNS), "--duration", "0.6", "--integrator", "erk", "--model-error", "0.2",
+         "--fault-mu", "2e-4,2e-3", "--fault-time", "0.2,0.5", "--angle-noise", "0,1e-4",
+         "--rate-noise", "0,1e-2", "--quantum", "0,1e-4", "--delay-probability", "0.5",
+         "--force-limit", "2,20", "--quiet"]
+
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL " + what)
+    else:
+        print("ok   " + what)
+
+
+def sweep(exe, args, out):
+    p = subprocess.run([exe] + args + ["--out", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    if p.returncode != 0:
+        raise SystemExit("finger_sweep %s failed (%d): %s" % (" ".join(args), p.returncode, p.stderr.decode()))
+    with open(out, "rb") as fh:
+        return fh.read()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--finger-sweep", required=True)
+    ap.add_argument("--finger-sim", required=True)
+    ap.add_argument("--scratch", required=True)
+    a = ap.parse_args()
+    exe = os.path.abspath(a.finger_sweep)
+    d = os.path.abspath(a.scratch)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+
+    t1 = sweep(exe, DRAWN + ["--seed", "7", "--threads", "1"], os.path.join(d, "t1.csv"))
+    t2 = sweep(exe, DRAWN + ["--seed", "7", "--threads", "2"], os.path.join(d, "t2.csv"))
+    t3 = sweep(exe, DRAWN + ["--seed", "7", "--threads", "3"], os.path.join(d, "t3.csv"))
+    check(t1 == t2 == t3, "seed 7: 1, 2 and 3 threads give byte-identical files (%d bytes)" % len(t1))
+    other = sweep(exe, DRAWN + ["--seed", "8", "--threads", "2"], os.path.join(d, "s8.csv"))
+    check(other != t1, "seed 8 gives another file than seed 7")
+
+    text = t1.decode()
+    lines = text.split("\n")
+    check(lines[0] == HEADER, "the header is the documented one")
+    check(text.endswith("\n") and len(lines) == RUNS + 2, "one row per run and a final newline")
+    rows = list(csv.DictReader(text.splitlines()))
+    check([int(r["run"]) for r in rows] == list(range(RUNS)), "rows in run order 0..N-1")
+    check(all(r["status"] == "ok" for r in rows), "every run finished (status ok)")
+    check(len({r["run_seed"] for r in rows}) == RUNS, "every run has its own generator seed")
+
+    # --first-run: row K alone equals row K of the sweep.
+    k = 17
+    single = sweep(exe, DRAWN[2:] + ["--runs", "1", "--first-run", str(k), "--seed", "7", "--threads", "1"],
+                   os.path.join(d, "single.csv")).decode().split("\n")
+    check(single[1] == lines[1 + k], "--first-run %d --runs 1 reproduces row %d exactly" % (k, k))
+
+    def col(name):
+        return [float(r[name]) for r in rows]
+
+    inside = True
+    for j in (1, 2, 3):
+        for stem in ("mass_scale", "inertia_scale", "length_scale", "viscous_scale"):
+            inside &= all(0.8 <= v <= 1.2 for v in col("%s_%d" % (stem, j)))
+    inside &= all(2e-4 <= v <= 2e-3 for v in col("fault_mu_Nm"))
+    inside &= all(0.2 <= v <= 0.5 for v in col("fault_time_s"))
+    inside &= all(0 <= v <= 1e-4 for v in col("angle_noise_std_rad"))
+    inside &= all(0 <= v <= 1e-2 for v in col("rate_noise_std_rad_s"))
+    inside &= all(0 <= v <= 1e-4 for v in col("angle_quantum_rad"))
+    inside &= all(2 <= v <= 20 for v in col("force_limit_N"))
+    check(inside, "every drawn value lies in its range")
+    spread = max(col("mass_scale_1")) - min(col("mass_scale_1"))
+    check(spread > 0.2, "the model error is drawn, not fixed (mass_scale_1 spreads %.3f)" % spread)
+    delays = sum(int(r["delay"]) for r in rows)
+    # Binomial(24, 0.5): 4..20 holds with probability 1 - 2e-3; the seed is
+    # fixed, so this cannot flicker, but it fails if delay is never drawn.
+    check(4 <= delays <= 20, "delay drawn at about its probability 0.5 (%d of %d)" % (delays, RUNS))
+    peaks = max(float(r["peak_%s_N_%d" % (kind, j)]) for r in rows for kind in ("flexor", "extensor")
+                for j in (1, 2, 3))
+    limits_hold = all(max(float(r["peak_flexor_N_%d" % j]), float(r["peak_extensor_N_%d" % j]))
+                      <= float(r["force_limit_N"]) * (1 + 1e-12) for r in rows for j in (1, 2, 3))
+    check(limits_hold, "no tendon force above the run's drawn limit (largest peak %.3g N)" % peaks)
+    clipped = sum(1 for r in rows if int(r["clipped_samples"]) > 0)
+    check(clipped > 0, "the force limits act: %d of %d runs have clipped samples" % (clipped, RUNS))
+
+    bounds = (0.1, 0.8, 0.8)
+    agree = all(int(r["within_bounds"]) == int(all(float(r["max_error_deg_%d" % j]) <= bounds[j - 1]
+                                                     for j in (1, 2, 3))) for r in rows)
+    check(agree, "within_bounds agrees with the max errors and the paper's bounds")
+
+    # The null sweep is the paper scenario: same max errors as finger_sim.
+    null = sweep(exe, ["--runs", "2", "--model-error", "0", "--integrator", "erk", "--threads", "2", "--quiet"],
+                 os.path.join(d, "null.csv")).decode()
+    nrows = list(csv.DictReader(null.splitlines()))
+    p = subprocess.run([os.path.abspath(a.finger_sim), "--integrator", "erk", "--out", os.path.join(d, "trace.csv"),
+                        "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    check(p.returncode == 0, "finger_sim runs the paper scenario")
+    with open(os.path.join(d, "trace.csv")) as fh:
+        trace = list(csv.DictReader(fh))
+    sim_max = [max(abs(float(t["theta_ref_%d" % j]) - float(t["theta_%d" % j])) for t in trace) * 180 / math.pi
+               for j in (1, 2, 3)]
+    # 1e-9 deg: both programs run the same loop with the same integrator;
+    # only the summation order of the error could differ.
+    same = all(abs(float(r["max_error_deg_%d" % j]) - sim_max[j - 1]) < 1e-9 for r in nrows for j in (1, 2, 3))
+    check(same, "with no model error every run's max errors equal finger_sim's (%s deg)"
+          % ", ".join("%.4f" % v for v in sim_max))
+    # Spec 7: about 0.062 / 0.188 / 0.238 deg (an independent implementation).
+    spec = (0.062, 0.188, 0.238)
+    check(all(abs(sim_max[j] - spec[j]) < 0.01 for j in range(3)),
+          "the paper scenario's max errors are spec 7's 0.062/0.188/0.238 deg to 0.01 deg")
+
+    shutil.rmtree(d, ignore_errors=True)
+    print("\n%d failures" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

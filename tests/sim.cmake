@@ -1,0 +1,21 @@
+# The SUNDIALS plant and the scenario runner (fingersmc::sim, issue 4).
+if(TARGET fingersmc::sim)
+  fingersmc_add_test(test_plant
+    SOURCES test_plant.cpp
+    LIBS fingersmc::sim fingersmc::io
+    DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LABELS sim)
+  fingersmc_add_test(test_scenario
+    SOURCES test_scenario.cpp
+    LIBS fingersmc::sim fingersmc::io
+    DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LABELS sim)
+  # Counts allocations by interposing glibc's malloc: Linux only, and not
+  # with the sanitizers, which replace malloc themselves.
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT FINGERSMC_SANITIZE)
+    fingersmc_add_test(test_plant_alloc
+      SOURCES test_plant_alloc.cpp
+      LIBS fingersmc::sim
+      LABELS sim)
+  endif()
+endif()
