@@ -17,7 +17,10 @@ include(CMakePackageConfigHelpers)
 
 option(FINGERSMC_BUILD_SIM "Build the CVODE plant (fingersmc::sim) and finger_sim" ON)
 option(FINGERSMC_BUILD_TESTS "Build the test suite" ON)
-option(FINGERSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
+# The benchmarks build by default where Google Benchmark is installed, so that
+# ctest's smoke runs keep them from rotting (apps/benchmarks).
+find_package(benchmark 1.7 QUIET)
+option(FINGERSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${benchmark_FOUND})
 option(FINGERSMC_WARNINGS_AS_ERRORS "Treat warnings on our own code as errors" OFF)
 option(FINGERSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # The sanitizer and fuzz tests configure nested trees of this project; those

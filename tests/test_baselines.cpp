@@ -141,14 +141,15 @@ struct Plant {
 
 const PolynomialReference<double>& defaultReference() {
   static const PolynomialReference<double> p =
-      io::fitReference(io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv"))
+      io::fitReference(
+          io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv"))
           .polynomial;
   return p;
 }
 
 struct Trace {
   std::vector<V3> e, u, u_eq, sigma, theta, omega;
-  std::vector<ReferenceSample<double>> ref;
+  std::vector<ReferenceSample<double> > ref;
   V3 maxAbsError(std::size_t from = 0, std::size_t to = ~std::size_t(0)) const {
     V3 m = V3::Zero();
     for (std::size_t k = from; k < to && k < e.size(); ++k) m = m.cwiseMax(e[k].cwiseAbs());
@@ -203,10 +204,17 @@ TEST_CASE("model-based SMC and computed torque track the default reference with 
   // is above it and below the paper controller's 0.083 / 0.147 + margin.
   CHECK(ts.maxAbsError().maxCoeff() * kRadToDeg < 0.15);
   CHECK(tc.maxAbsError().maxCoeff() * kRadToDeg < 0.15);
-  // After the transient (from 0.2 s) a perfect model tracks to 1e-3 deg:
-  // only the sampling (u held for 1 ms) is left.
-  CHECK(ts.maxAbsError(200).maxCoeff() * kRadToDeg < 1e-3);
-  CHECK(tc.maxAbsError(200).maxCoeff() * kRadToDeg < 1e-3);
+  // After the transient (from 0.2 s) only the sampling is left: u held for
+  // 1 ms while the fast, friction-dominated DIP (b / J = 3000 1/s) moves,
+  // 0.003 / 0.010 / 0.029 deg. 0.05 deg bounds it.
+  CHECK(ts.maxAbsError(200).maxCoeff() * kRadToDeg < 0.05);
+  CHECK(tc.maxAbsError(200).maxCoeff() * kRadToDeg < 0.05);
+  // Once the reference rests (after 0.96 s) a perfect model converges:
+  // 1e-10 deg at 1.4..1.5 s; 1e-6 deg leaves room for round-off only.
+  ModelSlidingModeController<double> smc2;
+  ComputedTorqueController<double> ct2;
+  CHECK(run(smc2, 0.0, 1500).maxAbsError(1400).maxCoeff() * kRadToDeg < 1e-6);
+  CHECK(run(ct2, 0.0, 1500).maxAbsError(1400).maxCoeff() * kRadToDeg < 1e-6);
   CHECK(smc.faultCount() == 0);
   CHECK(ct.faultCount() == 0);
 }
@@ -260,10 +268,11 @@ TEST_CASE("model-based SMC follows eqs. (12) and (14) and equals computed torque
     const JointMatrix<double> M = massMatrix(m, t);
     const V3 e = tr.ref[k].theta - tr.theta[k], de = tr.ref[k].omega - tr.omega[k];
     const V3 sigma = o.lambda_per_s.cwiseProduct(e) + de;
-    const V3 u_eq = M * (tr.ref[k].alpha + o.lambda_per_s.cwiseProduct(de)) + coriolisVector(m, t, tr.omega[k]) +
-                    gravityVector(m, t);
+    const V3 u_eq = M * (tr.ref[k].alpha + o.lambda_per_s.cwiseProduct(de)) +
+                    coriolisVector(m, t, tr.omega[k]) + gravityVector(m, t);
     V3 sat = sigma;
-    for (int i = 0; i < 3; ++i) sat(i) = std::max(-o.boundary_layer_rad_s(i), std::min(o.boundary_layer_rad_s(i), sigma(i)));
+    for (int i = 0; i < 3; ++i)
+      sat(i) = std::max(-o.boundary_layer_rad_s(i), std::min(o.boundary_layer_rad_s(i), sigma(i)));
     const V3 u = u_eq + M * o.gamma_per_s.cwiseProduct(sat);
     // Torques of O(1e-2) N m and sigma of O(1) rad/s: a few ulp.
     CHECK((tr.sigma[k] - sigma).cwiseAbs().maxCoeff() < 1e-12);
@@ -318,8 +327,10 @@ TEST_CASE("computed torque follows its law at every sample") {
   const Model<double> m;
   for (std::size_t k = 0; k < tr.u.size(); ++k) {
     const Trig<double> t(tr.theta[k]);
-    const V3 pd = o.kd_per_s.cwiseProduct(tr.ref[k].omega - tr.omega[k]) + o.kp_per_s2.cwiseProduct(tr.ref[k].theta - tr.theta[k]);
-    const V3 ff = massMatrix(m, t) * tr.ref[k].alpha + coriolisVector(m, t, tr.omega[k]) + gravityVector(m, t);
+    const V3 pd = o.kd_per_s.cwiseProduct(tr.ref[k].omega - tr.omega[k]) +
+                  o.kp_per_s2.cwiseProduct(tr.ref[k].theta - tr.theta[k]);
+    const V3 ff =
+        massMatrix(m, t) * tr.ref[k].alpha + coriolisVector(m, t, tr.omega[k]) + gravityVector(m, t);
     CHECK((tr.sigma[k] - pd).cwiseAbs().maxCoeff() < 1e-9);  // O(1e3) rad/s^2
     CHECK((tr.u_eq[k] - ff).cwiseAbs().maxCoeff() < 1e-15);
     CHECK((tr.u[k] - (ff + massMatrix(m, t) * pd)).cwiseAbs().maxCoeff() < 1e-15);
@@ -392,8 +403,9 @@ TEST_CASE("PID without feed-forward outputs only its feedback") {
   CHECK(c.uEqHat().isZero(0.0));
 }
 
-TEMPLATE_PRODUCT_TEST_CASE("baselines hold the last output and raise fault() on NaN, inf or an absurd state", "",
-                           (ModelSlidingModeController, ComputedTorqueController, PidController), (float, double)) {
+TEMPLATE_PRODUCT_TEST_CASE("baselines hold the last output and raise fault() on NaN, inf or an absurd state",
+                           "", (ModelSlidingModeController, ComputedTorqueController, PidController),
+                           (float, double)) {
   using C = TestType;
   using S = typename std::decay_t<decltype(C().u())>::Scalar;
   using V = JointVector<S>;
@@ -416,12 +428,24 @@ TEMPLATE_PRODUCT_TEST_CASE("baselines hold the last output and raise fault() on 
     JointState<S> bx = x;
     ReferenceSample<S> br = r5;
     switch (which) {
-      case 0: bx.theta(1) = nan; break;
-      case 1: bx.omega(2) = inf; break;
-      case 2: bx.theta(0) = S(100); break;   // beyond 2 pi
-      case 3: bx.omega(1) = S(-1e4); break;  // beyond 1000 rad/s
-      case 4: br.alpha(0) = nan; break;
-      default: br.omega(2) = -inf; break;
+      case 0:
+        bx.theta(1) = nan;
+        break;
+      case 1:
+        bx.omega(2) = inf;
+        break;
+      case 2:
+        bx.theta(0) = S(100);
+        break;  // beyond 2 pi
+      case 3:
+        bx.omega(1) = S(-1e4);
+        break;  // beyond 1000 rad/s
+      case 4:
+        br.alpha(0) = nan;
+        break;
+      default:
+        br.omega(2) = -inf;
+        break;
     }
     INFO("case " << which);
     const V u = c.step(bx, br);
@@ -477,10 +501,10 @@ TEST_CASE("baseline options validation names each bad field") {
     o.safety.max_abs_angle_rad = -1.0;
     const ValidationReport r = ComputedTorqueController<double>::validate(o);
     REQUIRE(r.total() == 3);
-    CHECK(std::string(r[0].field) == "kp_per_s2");
-    CHECK(r[0].index == 2);
-    CHECK(std::string(r[1].field) == "kd_per_s");
-    CHECK(r[1].index == 0);
+    CHECK(std::string(r[0].field) == "kd_per_s");  // joint 0 first
+    CHECK(r[0].index == 0);
+    CHECK(std::string(r[1].field) == "kp_per_s2");
+    CHECK(r[1].index == 2);
     CHECK(std::string(r[2].field) == "max_abs_angle_rad");
   }
   {
@@ -540,8 +564,6 @@ TEMPLATE_TEST_CASE("baseline output limits clamp and report clipped", "", ModelS
 TEMPLATE_PRODUCT_TEST_CASE("baselines in float agree with double over a whole run", "",
                            (ModelSlidingModeController, ComputedTorqueController, PidController), (float)) {
   using Cf = TestType;
-  using Cd = decltype(std::declval<Cf>().options().model.template cast<double>(), std::declval<Cf>());
-  (void)sizeof(Cd);
   // The double controller closes the loop; the float one is fed the same
   // states. u is O(1e-2) N m; float cancels angles of O(1) rad into errors
   // of 1e-3 rad (three digits lost), hence 1e-3 of max |u|.
@@ -565,10 +587,10 @@ TEMPLATE_PRODUCT_TEST_CASE("baselines in float agree with double over a whole ru
     CHECK(cf.faultCount() == 0);
   };
   Cf cf;
-  if constexpr (std::is_same_v<Cf, ModelSlidingModeController<float>>) {
+  if constexpr (std::is_same_v<Cf, ModelSlidingModeController<float> >) {
     ModelSlidingModeController<double> cd;
     check(cd, cf);
-  } else if constexpr (std::is_same_v<Cf, ComputedTorqueController<float>>) {
+  } else if constexpr (std::is_same_v<Cf, ComputedTorqueController<float> >) {
     ComputedTorqueController<double> cd;
     check(cd, cf);
   } else {

@@ -9,12 +9,12 @@
 #include "fingersmc/filter.hpp"
 #include "fingersmc/types.hpp"
 
+using fingersmc::FilterDiscretization;
 using fingersmc::filterPole;
 using fingersmc::filterStep;
-using fingersmc::FilterDiscretization;
 
-TEMPLATE_TEST_CASE("ZOH filter step response equals the analytic first-order response at every sample", "", float,
-                   double) {
+TEMPLATE_TEST_CASE("ZOH filter step response equals the analytic first-order response at every sample", "",
+                   float, double) {
   using S = TestType;
   for (const double tau : {1e-3, 2.5e-3, 0.05}) {
     const S dt = S(1e-3);
@@ -68,7 +68,8 @@ TEST_CASE("filter with T = 0 passes the previous input through") {
 }
 
 TEST_CASE("ZOH filter pole is exp(-dt/T) and the vector step matches per element") {
-  CHECK(filterPole(FilterDiscretization::zero_order_hold, 1e-3, 1e-3) == Approx(std::exp(-1.0)).epsilon(1e-15));
+  CHECK(filterPole(FilterDiscretization::zero_order_hold, 1e-3, 1e-3) ==
+        Approx(std::exp(-1.0)).epsilon(1e-15));
   const double p = filterPole(FilterDiscretization::zero_order_hold, 1e-3, 2e-3);
   const fingersmc::JointVector<double> y(1.0, -2.0, 3.0), x(0.5, 0.25, -1.0);
   const fingersmc::JointVector<double> v = filterStep(p, y, x);

@@ -58,7 +58,8 @@ TEST_CASE("accepts a BOM, CRLF, comments, blank lines, any column order and extr
 }
 
 TEST_CASE("accepts text without a final newline and with a comment before the header") {
-  const auto d = parseReferenceCsv("# made by hand\n\nt_s,mcp_deg,pip_deg,dip_deg\n0,1,2,3\n1e-1,4,5,-6.5e0", "x");
+  const auto d =
+      parseReferenceCsv("# made by hand\n\nt_s,mcp_deg,pip_deg,dip_deg\n0,1,2,3\n1e-1,4,5,-6.5e0", "x");
   REQUIRE(d.t_s.size() == 2);
   CHECK(d.t_s[1] == 0.1);
   CHECK(d.theta_rad[1](2) == -6.5 * kDegToRad);
@@ -80,7 +81,8 @@ TEST_CASE("a header without data rows is an error") {
 
 TEST_CASE("a missing column is named") {
   const InputError e = errorOf("t_s,mcp_deg,dip_deg\n0,1,2\n");
-  CHECK(std::string(e.what()) == "data.csv:1: field 'pip_deg': missing column (the header has: t_s,mcp_deg,dip_deg)");
+  CHECK(std::string(e.what()) ==
+        "data.csv:1: field 'pip_deg': missing column (the header has: t_s,mcp_deg,dip_deg)");
   CHECK(e.field() == "pip_deg");
   CHECK(e.line() == 1);
   // A header of numbers (no header row at all) misses t_s first.
@@ -146,8 +148,9 @@ TEST_CASE("time must be strictly increasing") {
   } catch (const InputError& e) {
     CHECK(e.line() == 4);
     CHECK(e.field() == "t_s");
-    CHECK_THAT(e.what(), Catch::Contains("reference_duplicate_time.csv:4: field 't_s': time 0.080000000000000002 s "
-                                         "is not after 0.080000000000000002 s on line 3"));
+    CHECK_THAT(e.what(),
+               Catch::Contains("reference_duplicate_time.csv:4: field 't_s': time 0.080000000000000002 s "
+                               "is not after 0.080000000000000002 s on line 3"));
   }
 }
 

@@ -22,9 +22,9 @@ using Smc = SlidingModeController<double>;
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-constexpr double kDt = 1e-3;       // spec 7
-constexpr int kSamples = 960;      // 0.96 s, the last data sample
-constexpr int kFaultTick = 500;    // t_fault = 0.5 s (spec 7)
+constexpr double kDt = 1e-3;     // spec 7
+constexpr int kSamples = 960;    // 0.96 s, the last data sample
+constexpr int kFaultTick = 500;  // t_fault = 0.5 s (spec 7)
 
 // The plant of eq. (1), integrated with u held over each sample (spec 5).
 // The PIP Coulomb fault (spec 3) is approximated by a smooth
@@ -71,7 +71,8 @@ struct Trace {
 
 const PolynomialReference<double>& defaultReference() {
   static const PolynomialReference<double> p =
-      io::fitReference(io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv"))
+      io::fitReference(
+          io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv"))
           .polynomial;
   return p;
 }
@@ -177,7 +178,8 @@ TEST_CASE("sigma follows the linearized sampled loop of spec 5 and decays") {
   Plant plant;
   ReferenceSample<double> hold;
   hold.theta = kMidPose;
-  const Trace tr = runLoop(c, plant, [&](int) { return hold; }, th0, V3::Zero(), 400);
+  const Trace tr = runLoop(
+      c, plant, [&](int) { return hold; }, th0, V3::Zero(), 400);
 
   const LinearizedLoop lin(kMidPose, o.lambda_per_s, o.gamma_per_s, o.dt_s, o.filter_tau_s);
   // Initial state: e0, e'0 = 0, and the gravity start G(th(0)) - G(th_r)
@@ -254,9 +256,9 @@ TEST_CASE("default closed loop with the PIP fault gives the spec 7 maxima") {
 TEST_CASE("tracking converges once the default reference comes to rest") {
   // Run on past the last sample (0.96 s) to 1.5 s: the reference holds the
   // end value (spec 6), and the error must die out. The velocity step of
-  // the reference at 0.96 s excites the loop; 0.54 s later (about 10 time
-  // constants of the slowest mode, 0.982^540 = 5e-5) 1e-4 deg is left
-  // over a stable loop, against 0.07 deg near 0.9 s.
+  // the reference at 0.96 s excites the loop; 0.44 s later (the slowest
+  // mode decays as 0.982^k, 0.982^440 = 3e-4) 3e-5 deg is left, against
+  // 0.07 deg near 0.9 s: 1e-3 deg fails any loop that does not settle.
   Smc c;
   Plant plant;
   const Trace tr = runLoop(c, plant, defaultRef(), defaultReference().evaluate(0.0).theta, V3::Zero(), 1500);
@@ -283,7 +285,8 @@ TEST_CASE("u_eq_hat and u follow eqs. (15) and (16) at every sample") {
   V3 u_prev = gravityVector(m, Trig<double>(tr.theta[0]));
   V3 uh_prev = u_prev;
   for (std::size_t k = 0; k < tr.u.size(); ++k) {
-    const V3 sigma = o.lambda_per_s.cwiseProduct(tr.ref[k].theta - tr.theta[k]) + (tr.ref[k].omega - tr.omega[k]);
+    const V3 sigma =
+        o.lambda_per_s.cwiseProduct(tr.ref[k].theta - tr.theta[k]) + (tr.ref[k].omega - tr.omega[k]);
     const V3 uh = p * uh_prev + (1 - p) * u_prev;
     const V3 u = uh + massMatrix(m, Trig<double>(tr.theta[k])) * o.gamma_per_s.cwiseProduct(sigma);
     // Round-off of a few operations on O(1e-3) N m torques: 1e-15 N m.
@@ -351,8 +354,8 @@ TEST_CASE("float and double step() agree over a whole run") {
   CHECK(cf2.faultCount() == 0);
 }
 
-TEMPLATE_TEST_CASE("fed NaN, inf or an absurd state step() holds the last output and raises fault()", "", float,
-                   double) {
+TEMPLATE_TEST_CASE("fed NaN, inf or an absurd state step() holds the last output and raises fault()", "",
+                   float, double) {
   using S = TestType;
   using V = JointVector<S>;
   SlidingModeController<S> c, twin;
@@ -384,8 +387,8 @@ TEMPLATE_TEST_CASE("fed NaN, inf or an absurd state step() holds the last output
   with("NaN angle", [&](Bad& b) { b.x.theta(1) = nan; });
   with("inf rate", [&](Bad& b) { b.x.omega(2) = inf; });
   with("-inf angle", [&](Bad& b) { b.x.theta(0) = -inf; });
-  with("absurd angle", [&](Bad& b) { b.x.theta(0) = S(100); });      // > 2 pi
-  with("absurd rate", [&](Bad& b) { b.x.omega(1) = S(1e4); });       // > 1000 rad/s
+  with("absurd angle", [&](Bad& b) { b.x.theta(0) = S(100); });  // > 2 pi
+  with("absurd rate", [&](Bad& b) { b.x.omega(1) = S(1e4); });   // > 1000 rad/s
   with("NaN reference", [&](Bad& b) { b.r.alpha(2) = nan; });
   with("inf reference", [&](Bad& b) { b.r.theta(0) = inf; });
   std::uint32_t faults = 0;

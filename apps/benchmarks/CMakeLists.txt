@@ -7,9 +7,9 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _fingersmc_bench_config)
 set(FINGERSMC_BENCH_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_fingersmc_bench_config}}")
 string(STRIP "${FINGERSMC_BENCH_CXX_FLAGS}" FINGERSMC_BENCH_CXX_FLAGS)
 
-# fingersmc_add_benchmark(name SOURCES ... [LIBS ...] [OPTIONS ...])
+# fingersmc_add_benchmark(name SOURCES ... [LIBS ...] [OPTIONS ...] [SMOKE_ARGS ...])
 function(fingersmc_add_benchmark name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;OPTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;OPTIONS;SMOKE_ARGS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE fingersmc::core benchmark::benchmark fingersmc_warnings ${ARG_LIBS})
   target_compile_options(${name} PRIVATE ${ARG_OPTIONS})
@@ -20,14 +20,18 @@ function(fingersmc_add_benchmark name)
   # called after apps/ is configured (a test added here would be dropped).
   # EVAL expands ${name} now; a deferred call's arguments would be read later.
   if(FINGERSMC_BUILD_TESTS)
-    cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL fingersmc_add_benchmark_smoke_test [[${name}]])")
+    set(_smoke "")
+    foreach(a IN LISTS ARG_SMOKE_ARGS)
+      string(APPEND _smoke " [[${a}]]")
+    endforeach()
+    cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL fingersmc_add_benchmark_smoke_test [[${name}]]${_smoke})")
   endif()
 endfunction()
 
 # Runs one benchmark binary for a few milliseconds per benchmark: it must
 # start, pass its own start-up checks and finish without error.
 function(fingersmc_add_benchmark_smoke_test name)
-  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.002)
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.002 ${ARGN})
   set_tests_properties(${name}_smoke PROPERTIES LABELS "benchmark_smoke" TIMEOUT 60)
 endfunction()
 
@@ -82,4 +86,13 @@ if(FINGERSMC_BENCH_PEERS)
     fingersmc_add_benchmark(fingersmc_bench_peers SOURCES ${_peer_sources} LIBS ${_peer_libs})
     target_compile_definitions(fingersmc_bench_peers PRIVATE ${_peer_defs})
   endif()
+endif()
+
+# ---- the closed loop (needs fingersmc::sim and fingersmc::io) --------------
+if(TARGET fingersmc::sim AND TARGET fingersmc::io)
+  # The smoke run times the default rate and tolerance only (a few seconds).
+  fingersmc_add_benchmark(fingersmc_bench_closed_loop SOURCES bench_closed_loop.cpp
+    LIBS fingersmc::sim fingersmc::io SMOKE_ARGS "--benchmark_filter=BM_closedLoop/.*/rtol:1e-08/rate_Hz:1000")
+  target_compile_definitions(fingersmc_bench_closed_loop PRIVATE
+    "FINGERSMC_DEFAULT_REFERENCE_CSV=\"${PROJECT_SOURCE_DIR}/data/index_finger_closing.csv\"")
 endif()

@@ -23,6 +23,19 @@ inline std::string compilerName() {
 #endif
 }
 
+/// Set by failBenchmark(): main() then exits non-zero, so that the ctest
+/// smoke run of a benchmark that cannot do its work fails.
+inline bool& anyBenchmarkFailed() {
+  static bool failed = false;
+  return failed;
+}
+
+/// Skips the benchmark with a message and marks the run as failed.
+inline void failBenchmark(benchmark::State& st, const char* why) {
+  anyBenchmarkFailed() = true;
+  st.SkipWithError(why);
+}
+
 /// Adds compiler, flags and math-errno mode to the benchmark context block.
 inline void addBuildContext() {
   benchmark::AddCustomContext("fingersmc_compiler", compilerName());

@@ -167,7 +167,7 @@ void BM_controllerStep(benchmark::State& st) {
     const JointVector<Scalar> u = controller.step(s.state, s.ref);
     benchmark::DoNotOptimize(u);
   }
-  if (controller.faultCount() != 0) st.SkipWithError("the controller faulted on the pool");
+  if (controller.faultCount() != 0) failBenchmark(st, "the controller faulted on the pool");
 }
 
 /// step() that also allocates the six tendon forces, sharing Trig between
@@ -185,7 +185,7 @@ void BM_controllerStepWithForces(benchmark::State& st) {
     benchmark::DoNotOptimize(u);
     benchmark::DoNotOptimize(forces);
   }
-  if (controller.faultCount() != 0) st.SkipWithError("the controller faulted on the pool");
+  if (controller.faultCount() != 0) failBenchmark(st, "the controller faulted on the pool");
 }
 
 /// A sixth-order reference (spec 6) on [0, 0.96] s. Its coefficients are of
@@ -252,5 +252,5 @@ int main(int argc, char** argv) {
   fingersmc::bench::addBuildContext();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return fingersmc::bench::anyBenchmarkFailed() ? 1 : 0;
 }

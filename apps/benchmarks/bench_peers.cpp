@@ -62,7 +62,9 @@ bool agrees(const Peer& peer, const Model<double>& model, int states) {
   std::printf("%s vs fingersmc at %d states: worst relative difference M %.2e, C %.2e, G %.2e, th'' %.2e\n",
               peer.name, states, worst[0], worst[1], worst[2], worst[3]);
   const bool ok = worst[0] <= tol && worst[1] <= tol && worst[2] <= tol && worst[3] <= tol;
-  if (!ok) std::fprintf(stderr, "bench: %s disagrees with fingersmc (tolerance %.0e); not timing it\n", peer.name, tol);
+  if (!ok)
+    std::fprintf(stderr, "bench: %s disagrees with fingersmc (tolerance %.0e); not timing it\n", peer.name,
+                 tol);
   return ok;
 }
 

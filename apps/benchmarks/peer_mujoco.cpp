@@ -54,8 +54,8 @@ std::string fingerMjcf(const Params<double>& p) {
     x += "<body name=\"link" + std::to_string(i + 1) + "\" pos=\"" + num(at) + " 0 0\">\n";
     x += "<joint name=\"joint" + std::to_string(i + 1) + "\" type=\"hinge\" axis=\"0 0 1\" damping=\"" +
          num(p.viscous_Nms(i)) + "\" armature=\"0\" frictionloss=\"0\"/>\n";
-    x += "<inertial pos=\"" + num(p.com_m(i)) + " 0 0\" mass=\"" + num(p.mass_kg(i)) + "\" diaginertia=\"" + I +
-         " " + I + " " + I + "\"/>\n";
+    x += "<inertial pos=\"" + num(p.com_m(i)) + " 0 0\" mass=\"" + num(p.mass_kg(i)) + "\" diaginertia=\"" +
+         I + " " + I + " " + I + "\"/>\n";
     close += "</body>\n";
   }
   return x + close + "  </worldbody>\n</mujoco>\n";

@@ -89,7 +89,8 @@ void BM_pinocchio_nonLinearEffects(benchmark::State& st) {
   std::size_t i = 0;
   for (auto _ : st) {
     const InputSample<double>& x = pool[i++ & kPoolMask];
-    benchmark::DoNotOptimize(pinocchio::nonLinearEffects(s.model, *s.data, x.state.theta, x.state.omega).data());
+    benchmark::DoNotOptimize(
+        pinocchio::nonLinearEffects(s.model, *s.data, x.state.theta, x.state.omega).data());
     benchmark::ClobberMemory();
   }
 }

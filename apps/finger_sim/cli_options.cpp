@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -401,12 +402,14 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   // gets our message; a repeated flag is found by its count.
   std::map<std::string, std::vector<std::string>> cli_values;
   std::map<std::string, CLI::Option*> cli_options;
-  std::string config_path;
+  std::vector<std::string> config_paths;
   CLI::Option* config_opt =
-      app.add_option("--config", config_path,
+      app.add_option("--config", config_paths,
                      "Read keys from FILE (format under CONFIG FILE below); flags given "
                      "on the command line override it")
           ->type_name("FILE")
+          ->expected(1)
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
           ->allow_extra_args(false);
   for (const Key& k : kKeys) {
     const std::string flag = std::string("--") + k.name;
@@ -480,6 +483,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   }
   std::map<std::string, RawValue> from_file;
   if (config_opt->count() == 1) {
+    const std::string& config_path = config_paths.front();
     if (config_path.empty()) fail(Source{"", 0, "config"}, "expected a file name (got an empty value)");
     out.config_path = config_path;
     from_file = readConfigFile(config_path);
@@ -513,6 +517,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   };
 
   if (const RawValue* r = get("reference")) {
+    if (trim(r->text).empty()) fail(r->source, "expected a file name (got an empty value)");
     out.reference_path = r->text;
     out.reference_given = true;
   }
@@ -599,12 +604,13 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
     std::ostringstream msg;
     msg.precision(3);
     msg << formatNumber(out.duration_s) << " s at a step of " << formatNumber(out.dt_s) << " s is ";
-    if (std::isfinite(ratio * 600.0)) {
-      msg << ratio << " samples (a trace of about " << ratio * 600.0 / 1e9 << " GB and about "
-          << ratio * 40e-6 / 3600.0 << " h of simulation)";
-    } else {
-      msg << "too many samples to count";
-    }
+    // The factors are below 1, so only an infinite ratio (a denormal dt)
+    // overflows; it is then bounded by the largest double.
+    const bool finite = std::isfinite(ratio);
+    const double n = finite ? ratio : std::numeric_limits<double>::max();
+    const char* about = finite ? "about " : "more than ";
+    msg << about << n << " samples (a trace of " << about << n * 6e-7 << " GB and " << about
+        << n * (40e-6 / 3600.0) << " h of simulation)";
     msg << "; the limit is " << kMaxSamples << " samples";
     fail(dt_src, msg.str());
   }

@@ -62,8 +62,10 @@ void validateScenarios(const SweepOptions& options, const fingersmc::PolynomialR
 }
 
 void printProgress(long done, long total, double elapsed_s) {
-  const double left = done > 0 ? elapsed_s * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
-  std::fprintf(stderr, "\rfinger_sweep: %ld/%ld runs, %.0f s, about %.0f s left   ", done, total, elapsed_s, left);
+  const double left =
+      done > 0 ? elapsed_s * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+  std::fprintf(stderr, "\rfinger_sweep: %ld/%ld runs, %.0f s, about %.0f s left   ", done, total, elapsed_s,
+               left);
   if (done == total) std::fputc('\n', stderr);
   std::fflush(stderr);
 }
@@ -84,23 +86,26 @@ void printSummary(const SweepOptions& o, const std::vector<SweepRow>& rows, doub
               sim::toString(o.controller), finger_sweep::integratorName(o.integrator), o.threads, wall_s,
               n / wall_s);
   std::printf("  within the bounds (%g, %g, %g deg): %ld of %zu (%.1f %%); runs that failed: %ld\n",
-              o.bounds_deg(0), o.bounds_deg(1), o.bounds_deg(2), within, rows.size(), 100.0 * static_cast<double>(within) / n,
-              failed);
+              o.bounds_deg(0), o.bounds_deg(1), o.bounds_deg(2), within, rows.size(),
+              100.0 * static_cast<double>(within) / n, failed);
   const char* names[] = {"MCP", "PIP", "DIP"};
   for (int i = 0; i < fingersmc::kJoints; ++i) {
     std::vector<double>& v = max_err[i];
     if (v.empty()) continue;
     std::sort(v.begin(), v.end());
-    auto q = [&v](double p) { return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)]; };
-    std::printf("  %s max error [deg]: median %.4g, 95th percentile %.4g, worst %.4g\n", names[i], q(0.5), q(0.95),
-                v.back());
+    auto q = [&v](double p) {
+      return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+    };
+    std::printf("  %s max error [deg]: median %.4g, 95th percentile %.4g, worst %.4g\n", names[i], q(0.5),
+                q(0.95), v.back());
   }
   std::printf("  wrote %s\n", o.out_path.c_str());
 }
 
 int run(int argc, char** argv) {
   SweepOptions options;
-  if (finger_sweep::parseCommandLine(argc, argv, options) == finger_sweep::ParseOutcome::exit_success) return 0;
+  if (finger_sweep::parseCommandLine(argc, argv, options) == finger_sweep::ParseOutcome::exit_success)
+    return 0;
   // The destination first: an unwritable --out is found before any work.
   finger_sweep::AtomicOutputFile out;
   out.open(options.out_path);
@@ -110,8 +115,8 @@ int run(int argc, char** argv) {
 
   const bool show_progress = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<SweepRow> rows =
-      finger_sweep::runSweep(options, reference, show_progress ? finger_sweep::ProgressFn(printProgress) : nullptr);
+  const std::vector<SweepRow> rows = finger_sweep::runSweep(
+      options, reference, show_progress ? finger_sweep::ProgressFn(printProgress) : nullptr);
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
 
   std::string text = finger_sweep::csvHeader() + "\n";

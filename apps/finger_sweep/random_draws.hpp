@@ -93,7 +93,8 @@ inline RunDraw drawRun(const DrawRanges& r, std::uint64_t seed, std::uint64_t in
   d.run_seed = runSeed(seed, index);
   SplitMix64 g(d.run_seed);
   const Range scale{1.0 - r.model_error_fraction, 1.0 + r.model_error_fraction};
-  for (fingersmc::JointVector<double>* v : {&d.mass_scale, &d.inertia_scale, &d.length_scale, &d.viscous_scale}) {
+  for (fingersmc::JointVector<double>* v :
+       {&d.mass_scale, &d.inertia_scale, &d.length_scale, &d.viscous_scale}) {
     for (int i = 0; i < fingersmc::kJoints; ++i) (*v)(i) = scale.draw(g);
   }
   d.fault_mu_Nm = r.fault_mu_Nm.draw(g);

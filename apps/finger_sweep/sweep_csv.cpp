@@ -43,7 +43,8 @@ std::string csvHeader() {
   names3(s, "inertia_scale");
   names3(s, "length_scale");
   names3(s, "viscous_scale");
-  s += "fault_mu_Nm,fault_time_s,angle_noise_std_rad,rate_noise_std_rad_s,angle_quantum_rad,delay,force_limit_N,"
+  s += "fault_mu_Nm,fault_time_s,angle_noise_std_rad,rate_noise_std_rad_s,angle_quantum_rad,delay,force_"
+       "limit_N,"
        "status,";
   names3(s, "max_error_deg");
   names3(s, "rms_error_deg");
@@ -84,8 +85,8 @@ std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controlle
   putInt(s, row.controller_faults);
   putInt(s, row.clipped_samples);
   const fingersmc::sim::SolverStats& st = row.stats;
-  for (long v : {st.steps, st.rhs_evals, st.error_test_failures, st.root_events, st.stick_events, st.slip_events,
-                 st.max_steps_in_sample}) {
+  for (long v : {st.steps, st.rhs_evals, st.error_test_failures, st.root_events, st.stick_events,
+                 st.slip_events, st.max_steps_in_sample}) {
     putInt(s, v);
   }
   s.pop_back();  // the last comma

@@ -70,8 +70,7 @@ const Key kKeys[] = {
     {"quantum", "Q|MIN,MAX",
      "Encoder resolution: measured angles rounded to multiples of Q [rad], >= 0 (0: none). Default: "
      "0"},
-    {"delay-probability", "P",
-     "Probability that a run has a one-sample measurement delay, 0..1. Default: 0"},
+    {"delay-probability", "P", "Probability that a run has a one-sample measurement delay, 0..1. Default: 0"},
     {"force-limit", "F|MIN,MAX",
      "Upper limit of every tendon force [N], > 0, fixed or uniform per run; the plant is then driven "
      "by the allocated (limited) tendon forces. Default: no limit"},
@@ -152,7 +151,8 @@ double parseNumber(const std::string& flag, const std::string& text) {
   double v = 0.0;
   const auto r = std::from_chars(b, t.data() + t.size(), v);
   if (r.ec == std::errc::result_out_of_range) fail(flag, "number out of range (got " + quoted(t) + ")");
-  if (r.ec != std::errc() || r.ptr != t.data() + t.size()) fail(flag, "expected a number (got " + quoted(t) + ")");
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+    fail(flag, "expected a number (got " + quoted(t) + ")");
   if (!std::isfinite(v)) fail(flag, "must be a finite number (got " + quoted(t) + ")");
   return v + 0.0;  // -0 becomes +0
 }
@@ -167,7 +167,8 @@ Int parseWhole(const std::string& flag, const std::string& text, Int lo, Int hi)
     fail(flag, "expected a whole number (got " + quoted(t) + ")");
   }
   if (r.ec == std::errc::result_out_of_range || v < lo || v > hi) {
-    fail(flag, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + quoted(t) + ")");
+    fail(flag,
+         "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + quoted(t) + ")");
   }
   return v;
 }
@@ -191,14 +192,16 @@ enum class Domain { non_negative, positive };
 
 void checkDomain(const std::string& flag, double v, Domain d, const std::string& what) {
   if (d == Domain::positive && !(v > 0.0)) fail(flag, what + "must be positive (got " + shortest(v) + ")");
-  if (d == Domain::non_negative && v < 0.0) fail(flag, what + "must not be negative (got " + shortest(v) + ")");
+  if (d == Domain::non_negative && v < 0.0)
+    fail(flag, what + "must not be negative (got " + shortest(v) + ")");
 }
 
 /// "V" (a fixed value) or "MIN,MAX" (uniform), each in the domain.
 Range parseRange(const std::string& flag, const std::string& text, Domain d) {
   const auto parts = splitCommas(text);
   if (parts.size() != 1 && parts.size() != 2) {
-    fail(flag, "expected a value or MIN,MAX (got " + std::to_string(parts.size()) + " values in " + quoted(text) + ")");
+    fail(flag, "expected a value or MIN,MAX (got " + std::to_string(parts.size()) + " values in " +
+                   quoted(text) + ")");
   }
   Range r;
   r.min = parseNumber(flag, parts[0]);
@@ -210,7 +213,8 @@ Range parseRange(const std::string& flag, const std::string& text, Domain d) {
 }
 
 template <class Enum, std::size_t N>
-Enum parseChoice(const std::string& flag, const std::string& text, const std::pair<const char*, Enum> (&choices)[N]) {
+Enum parseChoice(const std::string& flag, const std::string& text,
+                 const std::pair<const char*, Enum> (&choices)[N]) {
   const std::string t = trimmed(text);
   std::string names;
   for (const auto& c : choices) {
@@ -243,7 +247,9 @@ std::string defaultReferencePath() {
   return "";
 }
 
-const char* integratorName(sim::Integrator i) noexcept { return i == sim::Integrator::cvode ? "cvode" : "erk"; }
+const char* integratorName(sim::Integrator i) noexcept {
+  return i == sim::Integrator::cvode ? "cvode" : "erk";
+}
 
 ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& out) {
   CLI::App app{"finger_sweep " FINGERSMC_VERSION
@@ -299,7 +305,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   auto given = [&](const char* key) { return options[key]->count() > 0; };
 
   if (const auto* v = get("runs")) out.runs = parseWhole<long>("runs", *v, 1, kMaxRuns);
-  if (const auto* v = get("first-run")) out.first_run = parseWhole<long>("first-run", *v, 0, 1'000'000'000'000L);
+  if (const auto* v = get("first-run"))
+    out.first_run = parseWhole<long>("first-run", *v, 0, 1'000'000'000'000L);
   if (const auto* v = get("seed")) {
     out.seed = parseWhole<std::uint64_t>("seed", *v, 0, std::numeric_limits<std::uint64_t>::max());
   }
@@ -323,10 +330,11 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     checkDomain("dt", out.dt_s, Domain::positive, "");
   }
   if (const auto* v = get("controller")) {
-    static const std::pair<const char*, sim::ControllerKind> c[] = {{"smc", sim::ControllerKind::smc},
-                                                                    {"smc-model", sim::ControllerKind::smc_model},
-                                                                    {"ctc", sim::ControllerKind::ctc},
-                                                                    {"pid", sim::ControllerKind::pid}};
+    static const std::pair<const char*, sim::ControllerKind> c[] = {
+        {"smc", sim::ControllerKind::smc},
+        {"smc-model", sim::ControllerKind::smc_model},
+        {"ctc", sim::ControllerKind::ctc},
+        {"pid", sim::ControllerKind::pid}};
     out.controller = parseChoice("controller", *v, c);
   }
   if (const auto* v = get("integrator")) {
@@ -358,8 +366,10 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   if (const auto* v = get("fault-mu")) r.fault_mu_Nm = parseRange("fault-mu", *v, Domain::non_negative);
   if (const auto* v = get("fault-time")) r.fault_time_s = parseRange("fault-time", *v, Domain::non_negative);
   if (!out.fault_enabled) r.fault_mu_Nm = Range{0.0, 0.0};
-  if (const auto* v = get("angle-noise")) r.angle_noise_std_rad = parseRange("angle-noise", *v, Domain::non_negative);
-  if (const auto* v = get("rate-noise")) r.rate_noise_std_rad_s = parseRange("rate-noise", *v, Domain::non_negative);
+  if (const auto* v = get("angle-noise"))
+    r.angle_noise_std_rad = parseRange("angle-noise", *v, Domain::non_negative);
+  if (const auto* v = get("rate-noise"))
+    r.rate_noise_std_rad_s = parseRange("rate-noise", *v, Domain::non_negative);
   if (const auto* v = get("quantum")) r.angle_quantum_rad = parseRange("quantum", *v, Domain::non_negative);
   if (const auto* v = get("delay-probability")) {
     r.delay_probability = parseNumber("delay-probability", *v);
@@ -374,7 +384,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   if (const auto* v = get("bounds")) {
     const auto parts = splitCommas(*v);
     if (parts.size() != 3) {
-      fail("bounds", "expected 3 comma-separated numbers (got " + std::to_string(parts.size()) + " in " + quoted(*v) + ")");
+      fail("bounds", "expected 3 comma-separated numbers (got " + std::to_string(parts.size()) + " in " +
+                         quoted(*v) + ")");
     }
     for (int i = 0; i < 3; ++i) {
       out.bounds_deg(i) = parseNumber("bounds", parts[static_cast<std::size_t>(i)]);
@@ -393,8 +404,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   if (!(per_run <= static_cast<double>(kMaxSamplesPerRun))) {
     std::ostringstream m;
     m.precision(3);
-    m << "--duration " << shortest(out.duration_s) << " s at --dt " << shortest(out.dt_s) << " s is " << per_run
-      << " samples per run; the limit is " << kMaxSamplesPerRun << " samples";
+    m << "--duration " << shortest(out.duration_s) << " s at --dt " << shortest(out.dt_s) << " s is "
+      << per_run << " samples per run; the limit is " << kMaxSamplesPerRun << " samples";
     fail(len_flag, m.str());
   }
   const double cost = out.integrator == sim::Integrator::erk ? kSampleCostErk_s : kSampleCostCvode_s;
@@ -402,9 +413,9 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   if (hours > kMaxEstimatedHours) {
     std::ostringstream m;
     m.precision(3);
-    m << out.runs << " runs of " << per_run << " samples would take about " << hours << " h on " << out.threads
-      << (out.threads == 1 ? " thread" : " threads") << " (at about " << cost * 1e6 << " us per sample with "
-      << integratorName(out.integrator) << "); the limit is " << kMaxEstimatedHours
+    m << out.runs << " runs of " << per_run << " samples would take about " << hours << " h on "
+      << out.threads << (out.threads == 1 ? " thread" : " threads") << " (at about " << cost * 1e6
+      << " us per sample with " << integratorName(out.integrator) << "); the limit is " << kMaxEstimatedHours
       << " h: split the sweep with --first-run";
     fail(given("runs") ? "runs" : len_flag, m.str());
   }
@@ -414,7 +425,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     out.reference_path = defaultReferencePath();
     if (out.reference_path.empty()) {
       fail("reference",
-           "no default reference data found (looked in <exe>/../share/fingersmc/ and the source tree's data/); "
+           "no default reference data found (looked in <exe>/../share/fingersmc/ and the source tree's "
+           "data/); "
            "give --reference PATH");
     }
   }

@@ -23,23 +23,23 @@ class UsageError : public std::runtime_error {
 /// Everything a sweep needs, SI units; defaults: the paper scenario (spec 7)
 /// with +-20 % controller-model error and the paper's fault.
 struct SweepOptions {
-  long runs = 100;                          ///< number of runs
-  long first_run = 0;                       ///< index of the first run (to redo one run of a sweep)
-  std::uint64_t seed = 1;                   ///< sweep seed; run i draws from runSeed(seed, i)
-  int threads = 1;                          ///< worker threads (default: hardware_concurrency)
+  long runs = 100;         ///< number of runs
+  long first_run = 0;      ///< index of the first run (to redo one run of a sweep)
+  std::uint64_t seed = 1;  ///< sweep seed; run i draws from runSeed(seed, i)
+  int threads = 1;         ///< worker threads (default: hardware_concurrency)
   std::string out_path = "finger_sweep.csv";
-  std::string reference_path;               ///< resolved: --reference or the shipped data
-  double duration_s = 0.96;                 ///< spec 7
-  double dt_s = 0.001;                      ///< spec 7
+  std::string reference_path;  ///< resolved: --reference or the shipped data
+  double duration_s = 0.96;    ///< spec 7
+  double dt_s = 0.001;         ///< spec 7
   fingersmc::sim::ControllerKind controller = fingersmc::sim::ControllerKind::smc;
   fingersmc::sim::Integrator integrator = fingersmc::sim::Integrator::cvode;
-  std::optional<double> rtol;               ///< empty: the simulator's default
-  std::optional<double> atol;               ///< empty: the simulator's default
+  std::optional<double> rtol;  ///< empty: the simulator's default
+  std::optional<double> atol;  ///< empty: the simulator's default
   bool fault_enabled = true;
   DrawRanges ranges{};
   /// The paper's error bounds (section 4): MCP 0.1 deg, PIP and DIP 0.8 deg.
   fingersmc::JointVector<double> bounds_deg{0.1, 0.8, 0.8};
-  bool quiet = false;                       ///< no summary on stdout
+  bool quiet = false;  ///< no summary on stdout
 };
 
 /// What parseCommandLine() asks main to do.

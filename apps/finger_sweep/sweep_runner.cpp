@@ -3,8 +3,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -20,7 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
-                                    const fingersmc::PolynomialReference<double>& reference, const RunDraw& draw) {
+                                    const fingersmc::PolynomialReference<double>& reference,
+                                    const RunDraw& draw) {
   sim::ScenarioOptions o = sim::defaultScenario(reference);
   o.duration_s = options.duration_s;
   o.dt_s = options.dt_s;
@@ -46,7 +47,10 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   model.viscous_Nms = model.viscous_Nms.cwiseProduct(draw.viscous_scale);
   o.controller_model_from_plant = false;
   o.model_scale = 1.0;
-  o.smc.model = model;
+  o.smc.model = model;  // only the selected controller's model is used
+  o.smc_model.model = model;
+  o.ctc.model = model;
+  o.pid.model = model;
 
   o.measurement.angle_noise_std_rad = draw.angle_noise_std_rad;
   o.measurement.rate_noise_std_rad_s = draw.rate_noise_std_rad_s;
@@ -62,7 +66,8 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   return o;
 }
 
-SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference, long run) {
+SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference,
+                long run) {
   SweepRow row;
   row.run = run;
   row.draw = drawRun(options.ranges, options.seed, static_cast<std::uint64_t>(run));
@@ -95,7 +100,8 @@ SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReferenc
   return row;
 }
 
-std::vector<SweepRow> runSweep(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference,
+std::vector<SweepRow> runSweep(const SweepOptions& options,
+                               const fingersmc::PolynomialReference<double>& reference,
                                const ProgressFn& progress) {
   const long n = options.runs;
   std::vector<SweepRow> rows(static_cast<std::size_t>(n));

@@ -49,7 +49,8 @@ using ProgressFn = std::function<void(long done, long total, double elapsed_s)>;
 
 /// Runs options.first_run .. first_run + runs - 1 on options.threads
 /// threads; the rows come back in run order.
-std::vector<SweepRow> runSweep(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference,
+std::vector<SweepRow> runSweep(const SweepOptions& options,
+                               const fingersmc::PolynomialReference<double>& reference,
                                const ProgressFn& progress = {});
 
 }  // namespace finger_sweep

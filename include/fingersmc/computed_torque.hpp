@@ -50,7 +50,8 @@ class ComputedTorqueController {
       if (!isfinite(o.kd_per_s(i)) || !(o.kd_per_s(i) > Scalar(0)))
         r.add("kd_per_s", i, "must be positive and finite", static_cast<double>(o.kd_per_s(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0))) r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
+    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
+      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
     r.append(fingersmc::validate(o.model));
     r.append(fingersmc::validate(o.safety));
     r.append(fingersmc::validate(o.allocation));
@@ -125,7 +126,8 @@ class ComputedTorqueController {
   std::uint32_t tick() const noexcept { return tick_; }
 
  private:
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t) noexcept {
+  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                    const Trig<Scalar>& t) noexcept {
     if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
     ++tick_;
     if (!valid_ || !detail::plausible(options_.safety, x, ref)) {
@@ -138,7 +140,8 @@ class ComputedTorqueController {
     const JointVector<Scalar> pd = options_.kd_per_s.cwiseProduct(ref.omega - x.omega) +
                                    options_.kp_per_s2.cwiseProduct(ref.theta - x.theta);
     const JointMatrix<Scalar> M = massMatrix(model_, t);
-    const JointVector<Scalar> u_ff = M * ref.alpha + coriolisVector(model_, t, x.omega) + gravityVector(model_, t);
+    const JointVector<Scalar> u_ff =
+        M * ref.alpha + coriolisVector(model_, t, x.omega) + gravityVector(model_, t);
     JointVector<Scalar> u = u_ff + M * pd;
     if (!u.allFinite()) {
       fault_ = true;

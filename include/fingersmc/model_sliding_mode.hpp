@@ -65,7 +65,8 @@ class ModelSlidingModeController {
         r.add("boundary_layer_rad_s", i, "must be positive (infinity for none)",
               static_cast<double>(o.boundary_layer_rad_s(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0))) r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
+    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
+      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
     r.append(fingersmc::validate(o.model));
     r.append(fingersmc::validate(o.safety));
     r.append(fingersmc::validate(o.allocation));
@@ -139,7 +140,8 @@ class ModelSlidingModeController {
   std::uint32_t tick() const noexcept { return tick_; }
 
  private:
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t) noexcept {
+  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                    const Trig<Scalar>& t) noexcept {
     if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
     ++tick_;
     if (!valid_ || !detail::plausible(options_.safety, x, ref)) {
@@ -154,7 +156,8 @@ class ModelSlidingModeController {
     const JointVector<Scalar> sigma = options_.lambda_per_s.cwiseProduct(e) + de;  // eq. (5)
     const JointMatrix<Scalar> M = massMatrix(model_, t);
     const JointVector<Scalar> u_eq = M * (ref.alpha + options_.lambda_per_s.cwiseProduct(de)) +
-                                     coriolisVector(model_, t, x.omega) + gravityVector(model_, t);  // eq. (12)
+                                     coriolisVector(model_, t, x.omega) +
+                                     gravityVector(model_, t);  // eq. (12)
     // Phi sat(sigma / Phi) = clamp(sigma, -Phi, Phi); exact for Phi = inf.
     const JointVector<Scalar> layer = options_.boundary_layer_rad_s;
     const JointVector<Scalar> s_sat = sigma.cwiseMin(layer).cwiseMax(-layer);

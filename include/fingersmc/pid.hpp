@@ -69,14 +69,17 @@ class PidController {
       if (!isfinite(o.kp_Nm_per_rad(i)) || o.kp_Nm_per_rad(i) < Scalar(0))
         r.add("kp_Nm_per_rad", i, "must be finite and not negative", static_cast<double>(o.kp_Nm_per_rad(i)));
       if (!isfinite(o.ki_Nm_per_rad_s(i)) || o.ki_Nm_per_rad_s(i) < Scalar(0))
-        r.add("ki_Nm_per_rad_s", i, "must be finite and not negative", static_cast<double>(o.ki_Nm_per_rad_s(i)));
+        r.add("ki_Nm_per_rad_s", i, "must be finite and not negative",
+              static_cast<double>(o.ki_Nm_per_rad_s(i)));
       if (!isfinite(o.kd_Nms_per_rad(i)) || o.kd_Nms_per_rad(i) < Scalar(0))
-        r.add("kd_Nms_per_rad", i, "must be finite and not negative", static_cast<double>(o.kd_Nms_per_rad(i)));
+        r.add("kd_Nms_per_rad", i, "must be finite and not negative",
+              static_cast<double>(o.kd_Nms_per_rad(i)));
       if (isnan(o.integral_limit_Nm(i)) || o.integral_limit_Nm(i) < Scalar(0))
         r.add("integral_limit_Nm", i, "must not be negative (infinity for none)",
               static_cast<double>(o.integral_limit_Nm(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0))) r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
+    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
+      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
     r.append(fingersmc::validate(o.model));
     r.append(fingersmc::validate(o.safety));
     r.append(fingersmc::validate(o.allocation));
@@ -156,7 +159,8 @@ class PidController {
   std::uint32_t tick() const noexcept { return tick_; }
 
  private:
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t) noexcept {
+  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                    const Trig<Scalar>& t) noexcept {
     if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
     ++tick_;
     if (!valid_ || !detail::plausible(options_.safety, x, ref)) {

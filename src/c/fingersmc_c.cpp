@@ -49,9 +49,19 @@ static_assert(alignof(Instance<float>) <= FINGERSMC_STORAGE_ALIGN, "storage alig
 static_assert(alignof(Instance<double>) <= FINGERSMC_STORAGE_ALIGN, "storage alignment too small (double)");
 // Re-initializing a storage places a new instance over the old one without
 // destroying it, which is only right for trivially destructible types.
-static_assert(std::is_trivially_destructible<Instance<float>>::value, "Instance<float> must be trivially destructible");
+static_assert(std::is_trivially_destructible<Instance<float>>::value,
+              "Instance<float> must be trivially destructible");
 static_assert(std::is_trivially_destructible<Instance<double>>::value,
               "Instance<double> must be trivially destructible");
+
+// The C status values are those of fingersmc::Status (fingersmc.h), so
+// the conversion is a cast.
+static_assert(FINGERSMC_OK == static_cast<int>(Status::ok) &&
+                  FINGERSMC_INVALID_ARGUMENT == static_cast<int>(Status::invalid_argument) &&
+                  FINGERSMC_CLIPPED == static_cast<int>(Status::clipped) &&
+                  FINGERSMC_SINGULAR == static_cast<int>(Status::singular) &&
+                  FINGERSMC_NON_FINITE == static_cast<int>(Status::non_finite),
+              "fingersmc_status must mirror fingersmc::Status");
 
 // ---- messages without stdio --------------------------------------------
 
@@ -103,7 +113,7 @@ class MessageWriter {
       --exponent;
     }
     long long digits = static_cast<long long>(m * 1e5 + 0.5);  // 6 digits, d.ddddd
-    if (digits >= 1000000LL) {  // rounding carried into a seventh digit
+    if (digits >= 1000000LL) {                                 // rounding carried into a seventh digit
       digits /= 10;
       ++exponent;
     } else if (digits < 100000LL) {  // log10 rounded up at a power of ten
@@ -166,8 +176,9 @@ class MessageWriter {
 /// The C struct names the model's fields "model.<field>"; the core's
 /// validation of Params reports them without the prefix.
 bool isModelField(const char* field) noexcept {
-  static const char* const kModelFields[] = {"mass_kg",    "inertia_kgm2",     "length_m",    "com_m",       "attach_m",
-                                             "diameter_m", "tendon_angle_rad", "viscous_Nms", "gravity_mps2"};
+  static const char* const kModelFields[] = {"mass_kg",     "inertia_kgm2", "length_m",         "com_m",
+                                             "attach_m",    "diameter_m",   "tendon_angle_rad", "viscous_Nms",
+                                             "gravity_mps2"};
   for (const char* name : kModelFields) {
     if (std::strcmp(field, name) == 0) return true;
   }
@@ -204,8 +215,9 @@ typename SlidingModeController<Scalar>::Options toOptions(const fingersmc_smc_op
   o.gamma_per_s = joints<Scalar>(c.gamma_per_s);
   o.filter_tau_s = static_cast<Scalar>(c.filter_tau_s);
   o.dt_s = static_cast<Scalar>(c.dt_s);
-  o.discretization = c.discretization == FINGERSMC_FILTER_BACKWARD_EULER ? FilterDiscretization::backward_euler
-                                                                         : FilterDiscretization::zero_order_hold;
+  o.discretization = c.discretization == FINGERSMC_FILTER_BACKWARD_EULER
+                         ? FilterDiscretization::backward_euler
+                         : FilterDiscretization::zero_order_hold;
   o.filter_start = c.filter_start == FINGERSMC_FILTER_START_ZERO ? FilterStart::zero : FilterStart::gravity;
   o.model = toParams<Scalar>(c.model);
   o.safety.max_abs_angle_rad = static_cast<Scalar>(c.max_abs_angle_rad);
@@ -231,7 +243,8 @@ int validateAs(const fingersmc_smc_options* c, char* error, std::size_t error_si
   auto separate = [&]() {
     if (written++ > 0) out.put("; ");
   };
-  if (c->discretization != FINGERSMC_FILTER_ZERO_ORDER_HOLD && c->discretization != FINGERSMC_FILTER_BACKWARD_EULER) {
+  if (c->discretization != FINGERSMC_FILTER_ZERO_ORDER_HOLD &&
+      c->discretization != FINGERSMC_FILTER_BACKWARD_EULER) {
     ++problems;
     separate();
     out.put("discretization: must be 0 (zero-order hold) or 1 (backward Euler) (got ");
@@ -309,8 +322,9 @@ template <class Scalar, class Storage>
 void resetAs(Storage* storage, const Scalar* theta0_rad) noexcept {
   Instance<Scalar>* in = instance<Scalar>(storage);
   if (in == nullptr) return;
-  const JointVector<Scalar> theta0 = theta0_rad != nullptr ? JointVector<Scalar>(theta0_rad[0], theta0_rad[1], theta0_rad[2])
-                                                           : JointVector<Scalar>::Zero();
+  const JointVector<Scalar> theta0 = theta0_rad != nullptr
+                                         ? JointVector<Scalar>(theta0_rad[0], theta0_rad[1], theta0_rad[2])
+                                         : JointVector<Scalar>::Zero();
   in->controller.reset(theta0);
   in->forces = TendonForces<Scalar>{};
 }
@@ -402,9 +416,11 @@ void fingersmc_smc_options_default(fingersmc_smc_options* options) {
   }
   options->filter_tau_s = o.filter_tau_s;
   options->dt_s = o.dt_s;
-  options->discretization = o.discretization == FilterDiscretization::backward_euler ? FINGERSMC_FILTER_BACKWARD_EULER
-                                                                                     : FINGERSMC_FILTER_ZERO_ORDER_HOLD;
-  options->filter_start = o.filter_start == FilterStart::zero ? FINGERSMC_FILTER_START_ZERO : FINGERSMC_FILTER_START_GRAVITY;
+  options->discretization = o.discretization == FilterDiscretization::backward_euler
+                                ? FINGERSMC_FILTER_BACKWARD_EULER
+                                : FINGERSMC_FILTER_ZERO_ORDER_HOLD;
+  options->filter_start =
+      o.filter_start == FilterStart::zero ? FINGERSMC_FILTER_START_ZERO : FINGERSMC_FILTER_START_GRAVITY;
   fingersmc_params_default(&options->model);
   options->max_abs_angle_rad = o.safety.max_abs_angle_rad;
   options->max_abs_rate_rad_s = o.safety.max_abs_rate_rad_s;
@@ -417,8 +433,8 @@ int fingersmc_smc_options_validate(const fingersmc_smc_options* options, char* e
 
 // ---- float ------------------------------------------------------------
 
-fingersmc_status fingersmc_smc_f_init(fingersmc_smc_f* controller, const fingersmc_smc_options* options, char* error,
-                                      size_t error_size) {
+fingersmc_status fingersmc_smc_f_init(fingersmc_smc_f* controller, const fingersmc_smc_options* options,
+                                      char* error, size_t error_size) {
   return initAs<float>(controller, options, error, error_size);
 }
 void fingersmc_smc_f_reset(fingersmc_smc_f* controller, const float theta0_rad[FINGERSMC_JOINTS]) {
@@ -426,10 +442,12 @@ void fingersmc_smc_f_reset(fingersmc_smc_f* controller, const float theta0_rad[F
 }
 fingersmc_status fingersmc_smc_f_step(fingersmc_smc_f* controller, const fingersmc_state_f* state,
                                       const fingersmc_reference_f* reference, float u_Nm[FINGERSMC_JOINTS]) {
-  return stepAs<float>(controller, state, reference, u_Nm, false, static_cast<fingersmc_tendon_forces_f*>(nullptr));
+  return stepAs<float>(controller, state, reference, u_Nm, false,
+                       static_cast<fingersmc_tendon_forces_f*>(nullptr));
 }
 fingersmc_status fingersmc_smc_f_step_tendons(fingersmc_smc_f* controller, const fingersmc_state_f* state,
-                                              const fingersmc_reference_f* reference, float u_Nm[FINGERSMC_JOINTS],
+                                              const fingersmc_reference_f* reference,
+                                              float u_Nm[FINGERSMC_JOINTS],
                                               fingersmc_tendon_forces_f* forces) {
   return stepAs<float>(controller, state, reference, u_Nm, true, forces);
 }
@@ -463,8 +481,8 @@ void fingersmc_smc_f_u(const fingersmc_smc_f* controller, float u_Nm[FINGERSMC_J
 
 // ---- double -----------------------------------------------------------
 
-fingersmc_status fingersmc_smc_d_init(fingersmc_smc_d* controller, const fingersmc_smc_options* options, char* error,
-                                      size_t error_size) {
+fingersmc_status fingersmc_smc_d_init(fingersmc_smc_d* controller, const fingersmc_smc_options* options,
+                                      char* error, size_t error_size) {
   return initAs<double>(controller, options, error, error_size);
 }
 void fingersmc_smc_d_reset(fingersmc_smc_d* controller, const double theta0_rad[FINGERSMC_JOINTS]) {
@@ -472,10 +490,12 @@ void fingersmc_smc_d_reset(fingersmc_smc_d* controller, const double theta0_rad[
 }
 fingersmc_status fingersmc_smc_d_step(fingersmc_smc_d* controller, const fingersmc_state_d* state,
                                       const fingersmc_reference_d* reference, double u_Nm[FINGERSMC_JOINTS]) {
-  return stepAs<double>(controller, state, reference, u_Nm, false, static_cast<fingersmc_tendon_forces_d*>(nullptr));
+  return stepAs<double>(controller, state, reference, u_Nm, false,
+                        static_cast<fingersmc_tendon_forces_d*>(nullptr));
 }
 fingersmc_status fingersmc_smc_d_step_tendons(fingersmc_smc_d* controller, const fingersmc_state_d* state,
-                                              const fingersmc_reference_d* reference, double u_Nm[FINGERSMC_JOINTS],
+                                              const fingersmc_reference_d* reference,
+                                              double u_Nm[FINGERSMC_JOINTS],
                                               fingersmc_tendon_forces_d* forces) {
   return stepAs<double>(controller, state, reference, u_Nm, true, forces);
 }

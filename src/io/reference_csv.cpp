@@ -61,13 +61,16 @@ double parseNumber(std::string_view field, const std::string& name, int line, co
   if (field.empty()) throw InputError(name, line, column, "empty value");
   std::string_view digits = field;
   // std::from_chars rejects a leading '+'; a spreadsheet may write one.
-  if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') digits.remove_prefix(1);
+  if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+')
+    digits.remove_prefix(1);
   double value = 0.0;
   const char* first = digits.data();
   const char* last = digits.data() + digits.size();
   const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (ec == std::errc::result_out_of_range) throw InputError(name, line, column, "out of range: " + quoted(field));
-  if (ec != std::errc() || ptr != last) throw InputError(name, line, column, "not a number: " + quoted(field));
+  if (ec == std::errc::result_out_of_range)
+    throw InputError(name, line, column, "out of range: " + quoted(field));
+  if (ec != std::errc() || ptr != last)
+    throw InputError(name, line, column, "not a number: " + quoted(field));
   if (!std::isfinite(value)) throw InputError(name, line, column, "not finite: " + quoted(field));
   return value;
 }
@@ -102,7 +105,8 @@ ReferenceData parseReferenceCsv(std::string_view text, const std::string& name) 
   std::size_t pos = 0;
   while (pos < text.size()) {
     const std::size_t nl = text.find('\n', pos);
-    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    std::string_view line =
+        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     pos = nl == std::string_view::npos ? text.size() : nl + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF
@@ -165,11 +169,13 @@ ReferenceData parseReferenceCsv(std::string_view text, const std::string& name) 
 
 ReferenceData readReferenceCsv(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "is a directory, not a CSV file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, "", "is a directory, not a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;
-    throw InputError(path, 0, "", std::string("cannot open: ") + (err != 0 ? std::strerror(err) : "unknown error"));
+    throw InputError(path, 0, "",
+                     std::string("cannot open: ") + (err != 0 ? std::strerror(err) : "unknown error"));
   }
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(path, 0, "", "read error");

@@ -15,8 +15,9 @@ ReferenceFit fitReference(const ReferenceData& data, int order) {
                      "polynomial order " + std::to_string(order) + " is outside 0.." + std::to_string(kMax));
   }
   if (data.t_s.size() != data.theta_rad.size()) {
-    throw InputError(data.path, 0, "", std::to_string(data.t_s.size()) + " times but " +
-                                           std::to_string(data.theta_rad.size()) + " angle rows");
+    throw InputError(data.path, 0, "",
+                     std::to_string(data.t_s.size()) + " times but " + std::to_string(data.theta_rad.size()) +
+                         " angle rows");
   }
   const std::size_t n = data.t_s.size();
   for (std::size_t k = 0; k < n; ++k) {

@@ -15,20 +15,20 @@
 
 static int failures = 0;
 
-#define CHECK(cond)                                                \
-  do {                                                             \
-    if (!(cond)) {                                                 \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    if (!(cond)) {                                                             \
       fprintf(stderr, "%s:%d: CHECK(%s) failed\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                  \
-    }                                                              \
+      ++failures;                                                              \
+    }                                                                          \
   } while (0)
 
-#define CHECK_CONTAINS(text, part)                                                              \
-  do {                                                                                          \
-    if (strstr((text), (part)) == NULL) {                                                       \
+#define CHECK_CONTAINS(text, part)                                                                    \
+  do {                                                                                                \
+    if (strstr((text), (part)) == NULL) {                                                             \
       fprintf(stderr, "%s:%d: \"%s\" does not contain \"%s\"\n", __FILE__, __LINE__, (text), (part)); \
-      ++failures;                                                                               \
-    }                                                                                           \
+      ++failures;                                                                                     \
+    }                                                                                                 \
   } while (0)
 
 enum { kSamples = 600 };
@@ -118,8 +118,8 @@ static void check_double_against_cpp(int variant) {
   /* The variant's 2e-3 N m limit and 0.8 N force limit must be active. */
   if (variant == CREF_VARIANT) CHECK(clipped > 0);
   if (du > 1e-13 * u_max || df > 1e-13 * f_max)
-    fprintf(stderr, "double variant %d: |du| %.3g, |dF| %.3g (max |u| %.3g, max F %.3g)\n", variant, du, df, u_max,
-            f_max);
+    fprintf(stderr, "double variant %d: |du| %.3g, |dF| %.3g (max |u| %.3g, max F %.3g)\n", variant, du, df,
+            u_max, f_max);
 }
 
 /* The same in float. Tolerance: 1e-5 of the largest |u| and force: the
@@ -305,7 +305,8 @@ static void check_defaults_and_sizes(void) {
   CHECK(o.model.gravity_mps2[0] == 0.0 && o.model.gravity_mps2[1] == -9.81);
   CHECK(o.gamma_per_s[0] == 200.0 && o.gamma_per_s[1] == 400.0 && o.gamma_per_s[2] == 600.0);
   CHECK(o.lambda_per_s[2] == 50.0 && o.filter_tau_s == 0.001 && o.dt_s == 0.001);
-  CHECK(o.discretization == FINGERSMC_FILTER_ZERO_ORDER_HOLD && o.filter_start == FINGERSMC_FILTER_START_GRAVITY);
+  CHECK(o.discretization == FINGERSMC_FILTER_ZERO_ORDER_HOLD &&
+        o.filter_start == FINGERSMC_FILTER_START_GRAVITY);
   CHECK(isinf(o.max_abs_torque_Nm[0]) && o.pretension_N == 0.0);
   CHECK(sizeof(fingersmc_smc_f) == FINGERSMC_SMC_F_STORAGE_BYTES);
   CHECK(sizeof(fingersmc_smc_d) == FINGERSMC_SMC_D_STORAGE_BYTES);

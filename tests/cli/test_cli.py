@@ -176,6 +176,34 @@ def group_defaults():
     check(not not_shortest, f"numbers in shortest round-trip form (too long: {not_shortest[:3]})")
 
 
+def group_install_layout():
+    """The default reference of an installed finger_sim is
+    <prefix>/share/fingersmc/index_finger_closing.csv, found from the
+    executable's own folder (<prefix>/bin), before the source tree's."""
+    prefix = fresh_dir("install_layout")
+    os.makedirs(os.path.join(prefix, "bin"))
+    os.makedirs(os.path.join(prefix, "share", "fingersmc"))
+    exe = os.path.join(prefix, "bin", "finger_sim")
+    shutil.copy2(EXE, exe)
+    # A distinct data set (constant 20/30/40 deg), so the test sees which file was used.
+    with open(os.path.join(prefix, "share", "fingersmc", "index_finger_closing.csv"), "w") as f:
+        f.write("t_s,mcp_deg,pip_deg,dip_deg\n" + "".join(f"{0.08 * k!r},20,30,40\n" for k in range(13)))
+    run_dir = fresh_dir("install_layout_run")
+    p = subprocess.run([exe, "--quiet", "--duration", "0.01"], cwd=run_dir, capture_output=True, text=True, timeout=60)
+    check(p.returncode == 0, f"installed layout: exit 0 (rc {p.returncode}: {p.stderr.strip()})")
+    if p.returncode == 0:
+        c = read_trace(os.path.join(run_dir, "finger_sim.csv"))[2]
+        # 1e-12 rad: a constant fitted by QR.
+        got = [c[f"theta_ref_{j}"][0] / RAD for j in (1, 2, 3)]
+        check(all(abs(g - w) < 1e-9 for g, w in zip(got, (20, 30, 40))),
+              f"installed layout: the reference comes from <prefix>/share/fingersmc ({got} deg)")
+    # Without share/fingersmc next to it, the source tree's data/ is used.
+    shutil.rmtree(os.path.join(prefix, "share"))
+    p = subprocess.run([exe, "--duration", "0.01"], cwd=run_dir, capture_output=True, text=True, timeout=60)
+    check(p.returncode == 0 and os.path.join("data", "index_finger_closing.csv") in p.stdout,
+          f"no share/ folder: the source tree's data/index_finger_closing.csv is used ({p.stdout[:300]!r})")
+
+
 def group_help():
     rc, out, err = run(["--help"], expect=0)
     flags = ["--reference", "--out", "--duration", "--dt", "--lambda", "--gamma", "--filter-tau", "--fault-mu",
@@ -471,6 +499,13 @@ def group_errors():
         (["--out", "/dev/null"], "--out: '/dev/null' exists and is not a regular file"),
         (["--config", "missing.toml"], "--config: cannot read 'missing.toml'"),
         (["--config", "adir"], "--config: 'adir' is a directory"),
+        (["--config", "a.toml", "--config", "b.toml"], "--config: given more than once"),
+        (["--reference", ""], "--reference: expected a file name"),
+        (["--dt=", "--out", "x.csv"], "--dt: missing value after '='"),
+        (["--no-fault=false"], "--no-fault: takes no value"),
+        (["--controller", "pid", "--gamma", "100"], "--gamma: does not apply to --controller pid"),
+        (["--controller", "ctc", "--filter-tau", "0.002"], "--filter-tau: does not apply to --controller ctc"),
+        (["--controller", "smc-model", "--init-ueq", "zero"], "--init-ueq: does not apply to --controller smc-model"),
     ]
     before = sorted(os.listdir(d))
     for args, want in bad:
@@ -552,6 +587,7 @@ def main():
     os.makedirs(WORK)
     if a.group == "defaults":
         group_defaults()
+        group_install_layout()
     elif a.group == "help":
         group_help()
     elif a.group == "effects":

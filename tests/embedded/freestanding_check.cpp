@@ -10,11 +10,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "fingersmc/computed_torque.hpp"
 #include "fingersmc/dynamics.hpp"
 #include "fingersmc/filter.hpp"
 #include "fingersmc/kinematics.hpp"
 #include "fingersmc/model.hpp"
+#include "fingersmc/model_sliding_mode.hpp"
 #include "fingersmc/params.hpp"
+#include "fingersmc/pid.hpp"
 #include "fingersmc/reference.hpp"
 #include "fingersmc/safety.hpp"
 #include "fingersmc/sliding_mode.hpp"
@@ -23,8 +26,8 @@
 #include "fingersmc/tendons.hpp"
 #include "fingersmc/trig.hpp"
 #include "fingersmc/types.hpp"
-// The generated TU freestanding_all_headers.cpp includes every other core
-// header (baselines, umbrella, ...) with the same flags.
+// The generated TU freestanding_all_headers.cpp includes every core header
+// (also those added later) with the same flags.
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #error "freestanding_check must be compiled with -fno-exceptions"
@@ -50,6 +53,9 @@ template struct AllocationOptions<float>;
 template struct SafetyLimits<float>;
 template struct PolynomialReference<float>;
 template class SlidingModeController<float>;
+template class ModelSlidingModeController<float>;  // the baselines (issue 3)
+template class ComputedTorqueController<float>;
+template class PidController<float>;
 template struct TendonForces<float>;
 template struct JointState<float>;
 template struct ReferenceSample<float>;

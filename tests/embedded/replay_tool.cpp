@@ -67,7 +67,8 @@ Recording recordDefaultScenario(const std::string& csv) {
     x.theta = row.theta;  // the default measurement is perfect: measured = true
     x.omega = row.omega;
     r.state.push_back(x);
-    r.reference.push_back(options.reference.evaluate(static_cast<double>(k) * options.dt_s));  // spec 7: t_k = k dt
+    r.reference.push_back(
+        options.reference.evaluate(static_cast<double>(k) * options.dt_s));  // spec 7: t_k = k dt
     r.u_loop.push_back(row.u);
   }
   return r;
@@ -155,7 +156,8 @@ int generate(const std::string& csv, const std::string& out_path) {
     if (!f.good()) throw std::runtime_error(out_path + ": cannot write");
   }
   // Written whole, then renamed: never a half-written source for the build.
-  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) throw std::runtime_error(out_path + ": cannot rename into place");
+  if (std::rename(tmp.c_str(), out_path.c_str()) != 0)
+    throw std::runtime_error(out_path + ": cannot rename into place");
   std::printf("replay_tool: wrote %zu samples to %s\n", rec.state.size(), out_path.c_str());
   return 0;
 }
@@ -174,7 +176,8 @@ float bitsToFloat(std::uint32_t bits) {
   return f;
 }
 
-std::vector<FirmwareSample> parseFirmwareOutput(const std::string& path, std::size_t expected, double& overhead_ticks) {
+std::vector<FirmwareSample> parseFirmwareOutput(const std::string& path, std::size_t expected,
+                                                double& overhead_ticks) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the firmware output");
   std::vector<FirmwareSample> samples;
@@ -259,7 +262,8 @@ InstructionStats instructionStats(const std::vector<FirmwareSample>& s, double o
   return st;
 }
 
-int compare(const std::string& csv, const std::string& qemu_output, double max_mean_instructions, bool exact) {
+int compare(const std::string& csv, const std::string& qemu_output, double max_mean_instructions,
+            bool exact) {
   const Recording rec = recordDefaultScenario(csv);
   const std::size_t n = rec.state.size();
   double overhead_ticks = 0;
@@ -286,21 +290,21 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
   // The C interface is a separate translation unit: the compiler may
   // contract other products into FMAs there, so it is held to the float
   // tolerance, not to bit equality.
-  const double c_vs_cpp = std::fmax(
-      maxScaledDifference(n,
-                          [&](std::size_t k, int i, double& a, double& b) {
-                            a = fw[k].u_c(i);
-                            b = fw[k].u_tendons(i);
-                          }),
+  const double c_vs_cpp =
       std::fmax(maxScaledDifference(n,
                                     [&](std::size_t k, int i, double& a, double& b) {
-                                      a = fw[k].forces_c.flexor(i);
-                                      b = fw[k].forces.flexor(i);
+                                      a = fw[k].u_c(i);
+                                      b = fw[k].u_tendons(i);
                                     }),
-                maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
-                  a = fw[k].forces_c.extensor(i);
-                  b = fw[k].forces.extensor(i);
-                })));
+                std::fmax(maxScaledDifference(n,
+                                              [&](std::size_t k, int i, double& a, double& b) {
+                                                a = fw[k].forces_c.flexor(i);
+                                                b = fw[k].forces.flexor(i);
+                                              }),
+                          maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
+                            a = fw[k].forces_c.extensor(i);
+                            b = fw[k].forces.extensor(i);
+                          })));
   auto uDiff = [&](const HostRun& h) {
     return maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
       a = fw[k].u_tendons(i);
@@ -365,13 +369,16 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
   std::printf("  u vs closed loop (double):  %.3g of max|u_i| (tol %.0e)  %s\n", u_vs_loop, kTolLoop,
               verdict(u_vs_loop <= kTolLoop));
 
-  const InstructionStats alone = instructionStats(fw, overhead_ticks, [](const FirmwareSample& f) { return f.ticks_alone; });
+  const InstructionStats alone =
+      instructionStats(fw, overhead_ticks, [](const FirmwareSample& f) { return f.ticks_alone; });
   const InstructionStats tendons =
       instructionStats(fw, overhead_ticks, [](const FirmwareSample& f) { return f.ticks_tendons; });
-  const InstructionStats c_api = instructionStats(fw, overhead_ticks, [](const FirmwareSample& f) { return f.ticks_c; });
-  std::printf("instructions per step (QEMU -icount shift=0, SysTick at 25 MHz: %.0f instructions per count,\n"
-              "so each figure is +-%.0f; QEMU models no cycle timing, these are instruction counts):\n",
-              kInstructionsPerTick, kInstructionsPerTick);
+  const InstructionStats c_api =
+      instructionStats(fw, overhead_ticks, [](const FirmwareSample& f) { return f.ticks_c; });
+  std::printf(
+      "instructions per step (QEMU -icount shift=0, SysTick at 25 MHz: %.0f instructions per count,\n"
+      "so each figure is +-%.0f; QEMU models no cycle timing, these are instruction counts):\n",
+      kInstructionsPerTick, kInstructionsPerTick);
   std::printf("  step()                      mean %6.0f  max %6.0f\n", alone.mean, alone.max);
   std::printf("  step() + tendon allocation  mean %6.0f  max %6.0f\n", tendons.mean, tendons.max);
   std::printf("  C interface step_tendons    mean %6.0f  max %6.0f\n", c_api.mean, c_api.max);

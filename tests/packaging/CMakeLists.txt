@@ -28,3 +28,13 @@ target_link_libraries(downstream PRIVATE fingersmc::core)
 # warnings on a user who turns them all on (they arrive as system headers
 # through the imported target, like Eigen).
 target_compile_options(downstream PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Werror)
+
+# When the package carries the simulator, linking it checks that its
+# private SUNDIALS link dependency resolves from the package config alone.
+if(fingersmc_HAS_SIM)
+  if(NOT TARGET fingersmc::sim)
+    message(FATAL_ERROR "fingersmc_HAS_SIM is set but fingersmc::sim is not defined")
+  endif()
+  add_executable(downstream_with_sim main.cpp)
+  target_link_libraries(downstream_with_sim PRIVATE fingersmc::sim)
+endif()

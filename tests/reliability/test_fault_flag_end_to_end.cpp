@@ -89,9 +89,10 @@ TEST_CASE("a non-finite measurement in the closed loop raises the fault flag and
   CHECK(max_err_after_deg < 0.8);
 }
 
-TEST_CASE("absurd measurement noise through runScenario faults every step and never drives the plant "
-          "with a non-finite torque",
-          "[reliability][fault]") {
+TEST_CASE(
+    "absurd measurement noise through runScenario faults every step and never drives the plant "
+    "with a non-finite torque",
+    "[reliability][fault]") {
   sim::ScenarioOptions o = sim::defaultScenario(paperReference());
   o.duration_s = 0.1;
   o.plant.integrator = sim::Integrator::erk;

@@ -79,15 +79,15 @@ typedef enum fingersmc_filter_start {
  * fingersmc::SlidingModeController<Scalar>::Options flattened.
  * fingersmc_smc_options_default() fills the defaults noted here. */
 typedef struct fingersmc_smc_options {
-  double lambda_per_s[FINGERSMC_JOINTS]; /**< Lambda, sliding slopes [1/s]; 50 each (spec 7) */
-  double gamma_per_s[FINGERSMC_JOINTS];  /**< Gamma, reaching gains [1/s]; (200, 400, 600) (Table 2) */
-  double filter_tau_s;                   /**< T, equivalent-control filter [s]; 0.001; 0 = no filter */
-  double dt_s;                           /**< sampling time [s]; 0.001 (1 kHz) */
-  int discretization;                    /**< a fingersmc_filter_discretization; zero-order hold */
-  int filter_start;                      /**< a fingersmc_filter_start; gravity */
-  fingersmc_params model;                /**< the controller's own model; Table 1 */
-  double max_abs_angle_rad;              /**< |theta_i| above this is a fault [rad]; 2 pi */
-  double max_abs_rate_rad_s;             /**< |omega_i| above this is a fault [rad/s]; 1000 */
+  double lambda_per_s[FINGERSMC_JOINTS];      /**< Lambda, sliding slopes [1/s]; 50 each (spec 7) */
+  double gamma_per_s[FINGERSMC_JOINTS];       /**< Gamma, reaching gains [1/s]; (200, 400, 600) (Table 2) */
+  double filter_tau_s;                        /**< T, equivalent-control filter [s]; 0.001; 0 = no filter */
+  double dt_s;                                /**< sampling time [s]; 0.001 (1 kHz) */
+  int discretization;                         /**< a fingersmc_filter_discretization; zero-order hold */
+  int filter_start;                           /**< a fingersmc_filter_start; gravity */
+  fingersmc_params model;                     /**< the controller's own model; Table 1 */
+  double max_abs_angle_rad;                   /**< |theta_i| above this is a fault [rad]; 2 pi */
+  double max_abs_rate_rad_s;                  /**< |omega_i| above this is a fault [rad/s]; 1000 */
   double max_abs_torque_Nm[FINGERSMC_JOINTS]; /**< |u_i| clamp [N m]; INFINITY (no limit) */
   double pretension_N;                        /**< minimum force on every tendon [N]; 0 */
   double max_flexor_N[FINGERSMC_JOINTS];      /**< flexor force limits [N]; INFINITY */
@@ -181,7 +181,8 @@ fingersmc_status fingersmc_smc_f_step(fingersmc_smc_f* controller, const fingers
  * forces hold the pretension. */
 fingersmc_status fingersmc_smc_f_step_tendons(fingersmc_smc_f* controller, const fingersmc_state_f* state,
                                               const fingersmc_reference_f* reference,
-                                              float u_Nm[FINGERSMC_JOINTS], fingersmc_tendon_forces_f* forces);
+                                              float u_Nm[FINGERSMC_JOINTS],
+                                              fingersmc_tendon_forces_f* forces);
 
 /** The tendon forces of the last fingersmc_smc_f_step_tendons() [N]. */
 void fingersmc_smc_f_tendon_forces(const fingersmc_smc_f* controller, fingersmc_tendon_forces_f* forces);
@@ -204,7 +205,8 @@ fingersmc_status fingersmc_smc_d_step(fingersmc_smc_d* controller, const fingers
                                       const fingersmc_reference_d* reference, double u_Nm[FINGERSMC_JOINTS]);
 fingersmc_status fingersmc_smc_d_step_tendons(fingersmc_smc_d* controller, const fingersmc_state_d* state,
                                               const fingersmc_reference_d* reference,
-                                              double u_Nm[FINGERSMC_JOINTS], fingersmc_tendon_forces_d* forces);
+                                              double u_Nm[FINGERSMC_JOINTS],
+                                              fingersmc_tendon_forces_d* forces);
 void fingersmc_smc_d_tendon_forces(const fingersmc_smc_d* controller, fingersmc_tendon_forces_d* forces);
 int fingersmc_smc_d_fault(const fingersmc_smc_d* controller);
 uint32_t fingersmc_smc_d_fault_count(const fingersmc_smc_d* controller);

@@ -5,11 +5,11 @@
 #pragma once
 
 struct ReplayInput {
-  float theta_rad[3];        ///< measured th(t_k)
-  float omega_rad_s[3];      ///< measured th'(t_k)
-  float ref_theta_rad[3];    ///< th_r(t_k)
-  float ref_omega_rad_s[3];  ///< th_r'(t_k)
-  float ref_alpha_rad_s2[3]; ///< th_r''(t_k)
+  float theta_rad[3];         ///< measured th(t_k)
+  float omega_rad_s[3];       ///< measured th'(t_k)
+  float ref_theta_rad[3];     ///< th_r(t_k)
+  float ref_omega_rad_s[3];   ///< th_r'(t_k)
+  float ref_alpha_rad_s2[3];  ///< th_r''(t_k)
 };
 
 extern const int kReplaySampleCount;

@@ -38,10 +38,12 @@ __attribute__((noinline)) void stepAlone(const fingersmc::JointState<float>& x,
 }
 __attribute__((noinline)) void stepTendons(const fingersmc::JointState<float>& x,
                                            const fingersmc::ReferenceSample<float>& r,
-                                           fingersmc::JointVector<float>& u, fingersmc::TendonForces<float>& f) {
+                                           fingersmc::JointVector<float>& u,
+                                           fingersmc::TendonForces<float>& f) {
   u = with_tendons.step(x, r, f);
 }
-__attribute__((noinline)) void emptyCall(const fingersmc::JointState<float>&, const fingersmc::ReferenceSample<float>&,
+__attribute__((noinline)) void emptyCall(const fingersmc::JointState<float>&,
+                                         const fingersmc::ReferenceSample<float>&,
                                          fingersmc::JointVector<float>& u) {
   __asm volatile("" : : "r"(&u) : "memory");
 }

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The whole closed loop of the paper scenario (spec 7; issues 4 and 6):
+// wall time per simulated second for CVODE and ARKODE ERK at several
+// tolerances, with the accuracy each reaches against a CVODE run at rtol
+// 1e-12, and the cost against the sampling rate (250 Hz to 10 kHz).
+//
+//   fingersmc_bench_closed_loop --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// Counters: ms_per_sim_s (wall ms per simulated second), steps_per_sample,
+// rhs_per_sample, err_test_fails, max_err_rad (largest |theta - theta_ref12|
+// over every trace row and joint, against the tight run at the same rate).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bench_context.hpp"
+#include "fingersmc/io/reference_csv.hpp"
+#include "fingersmc/io/reference_fit.hpp"
+#include "fingersmc/sim/scenario.hpp"
+
+#ifndef FINGERSMC_DEFAULT_REFERENCE_CSV
+#error "FINGERSMC_DEFAULT_REFERENCE_CSV must name data/index_finger_closing.csv"
+#endif
+
+namespace fingersmc::bench {
+namespace {
+
+using sim::Integrator;
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+sim::ScenarioOptions scenario(Integrator integrator, double rtol, double dt_s) {
+  static const PolynomialReference<double> ref =
+      io::fitReference(io::readReferenceCsv(FINGERSMC_DEFAULT_REFERENCE_CSV)).polynomial;
+  sim::ScenarioOptions o = sim::defaultScenario(ref);
+  o.plant.integrator = integrator;
+  o.plant.rtol = rtol;
+  o.dt_s = dt_s;
+  return o;
+}
+
+/// Joint angles of every row of a run (the trace's theta columns).
+std::vector<JointVector<double>> angles(const sim::ScenarioOptions& o) {
+  std::vector<JointVector<double>> a;
+  sim::runScenario(o, [&a](const sim::TraceRow& r) { a.push_back(r.theta); });
+  return a;
+}
+
+/// The tight reference run of one sampling rate: CVODE at rtol 1e-12,
+/// atol 1e-14, computed once per rate.
+const std::vector<JointVector<double>>& tightRun(double dt_s) {
+  static std::map<double, std::vector<JointVector<double>>> runs;
+  auto it = runs.find(dt_s);
+  if (it == runs.end()) {
+    sim::ScenarioOptions o = scenario(Integrator::cvode, 1e-12, dt_s);
+    o.plant.atol = 1e-14;
+    it = runs.emplace(dt_s, angles(o)).first;
+  }
+  return it->second;
+}
+
+double maxError(const std::vector<JointVector<double>>& a, const std::vector<JointVector<double>>& b) {
+  if (a.size() != b.size()) return INFINITY;
+  double e = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) e = std::max(e, (a[i] - b[i]).cwiseAbs().maxCoeff());
+  return e;
+}
+
+/// Times runScenario (the rows go to a sink that keeps nothing: the loop's
+/// own cost) and reports its counters.
+void BM_closedLoop(benchmark::State& st, Integrator integrator, double rtol, double dt_s) {
+  const sim::ScenarioOptions o = scenario(integrator, rtol, dt_s);
+  double max_err = 0;
+  try {
+    max_err = maxError(angles(o), tightRun(dt_s));
+  } catch (const std::exception& e) {
+    failBenchmark(st, e.what());
+    return;
+  }
+  sim::ScenarioResult r;
+  double simulated_s = 0, wall_s = 0, cpu_s = 0;
+  for (auto _ : st) {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = threadCpuSeconds();
+    r = sim::runScenario(o, [](const sim::TraceRow& row) { benchmark::DoNotOptimize(row.theta); });
+    cpu_s += threadCpuSeconds() - cpu_start;
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated_s += r.simulated_time_s;
+  }
+  const double samples = static_cast<double>(std::max(1L, r.stats.samples));
+  st.counters["ms_per_sim_s"] = 1e3 * wall_s / simulated_s;
+  // The thread's CPU time: on a shared machine the wall time also counts
+  // the time other processes held the core.
+  st.counters["cpu_ms_per_sim_s"] = 1e3 * cpu_s / simulated_s;
+  st.counters["steps_per_sample"] = static_cast<double>(r.stats.steps) / samples;
+  st.counters["rhs_per_sample"] = static_cast<double>(r.stats.rhs_evals) / samples;
+  st.counters["err_test_fails"] = static_cast<double>(r.stats.error_test_failures);
+  st.counters["max_err_rad"] = max_err;
+  st.counters["rate_Hz"] = 1.0 / dt_s;
+}
+
+void registerAll() {
+  const struct {
+    const char* name;
+    Integrator integrator;
+  } integrators[] = {{"cvode", Integrator::cvode}, {"erk", Integrator::erk}};
+  // Tolerances at the default 1 kHz.
+  for (const auto& in : integrators) {
+    for (double rtol : {1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
+      char name[96];
+      std::snprintf(name, sizeof name, "BM_closedLoop/%s/rtol:%.0e/rate_Hz:1000", in.name, rtol);
+      benchmark::RegisterBenchmark(name, BM_closedLoop, in.integrator, rtol, 1e-3)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+  // The sampling-rate sweep at the default rtol 1e-8 (docs/figures/closed_loop_rate.png).
+  for (const auto& in : integrators) {
+    for (double rate : {250.0, 500.0, 1000.0, 2000.0, 5000.0, 10000.0}) {
+      char name[96];
+      std::snprintf(name, sizeof name, "BM_closedLoopRate/%s/rtol:1e-08/rate_Hz:%.0f", in.name, rate);
+      benchmark::RegisterBenchmark(name, BM_closedLoop, in.integrator, 1e-8, 1.0 / rate)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fingersmc::bench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  fingersmc::bench::addBuildContext();
+  fingersmc::bench::registerAll();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return fingersmc::bench::anyBenchmarkFailed() ? 1 : 0;
+}

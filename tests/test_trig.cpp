@@ -1,0 +1,110 @@
+// Tests of the inline sin/cos kernel of trig.hpp against the C library,
+// and of the addition-theorem sums of Trig.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include <fingersmc/trig.hpp>
+
+namespace {
+
+// Distance in units in the last place between two finite values of the
+// same sign region (ordered integer representation).
+template <class Scalar>
+std::int64_t ulpDistance(Scalar a, Scalar b) {
+  using Int = std::conditional_t<sizeof(Scalar) == 8, std::int64_t, std::int32_t>;
+  Int ia, ib;
+  std::memcpy(&ia, &a, sizeof a);
+  std::memcpy(&ib, &b, sizeof b);
+  if (ia < 0) ia = std::numeric_limits<Int>::min() - ia;
+  if (ib < 0) ib = std::numeric_limits<Int>::min() - ib;
+  const std::int64_t d = static_cast<std::int64_t>(ia) - static_cast<std::int64_t>(ib);
+  return d < 0 ? -d : d;
+}
+
+// The kernel's error is measured against the C library evaluated in long
+// double, rounded to Scalar: ~0.5 ulp itself. The kernel is documented
+// at 2 ulp; near a zero of sin or cos an absolute bound of 2 ulp of 1 is
+// used instead, since a relative ulp count is meaningless there.
+template <class Scalar>
+void checkKernel(Scalar x) {
+  Scalar s, c;
+  fingersmc::detail::sinCos(x, s, c);
+  const Scalar rs = static_cast<Scalar>(std::sin(static_cast<long double>(x)));
+  const Scalar rc = static_cast<Scalar>(std::cos(static_cast<long double>(x)));
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const bool s_ok = ulpDistance(s, rs) <= 2 || std::abs(s - rs) <= Scalar(2) * eps * Scalar(0.5);
+  const bool c_ok = ulpDistance(c, rc) <= 2 || std::abs(c - rc) <= Scalar(2) * eps * Scalar(0.5);
+  if (!s_ok || !c_ok) {
+    INFO("x = " << static_cast<double>(x) << " sin " << static_cast<double>(s) << " vs "
+                << static_cast<double>(rs) << " cos " << static_cast<double>(c) << " vs "
+                << static_cast<double>(rc));
+    CHECK(s_ok);
+    CHECK(c_ok);
+  }
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("sinCos kernel is within 2 ulp of the C library on the kernel's range", "[trig]", float,
+                   double) {
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> wide(-32.0, 32.0);
+  std::uniform_real_distribution<double> finger(-0.5, 2.5);
+  for (int i = 0; i < 200000; ++i) {
+    checkKernel(static_cast<TestType>(wide(rng)));
+    checkKernel(static_cast<TestType>(finger(rng)));
+  }
+  // Quadrant boundaries and their neighbours, where reduction errors show.
+  for (int k = -20; k <= 20; ++k) {
+    const TestType x = static_cast<TestType>(k * 1.5707963267948966);
+    checkKernel(x);
+    checkKernel(std::nextafter(x, std::numeric_limits<TestType>::infinity()));
+    checkKernel(std::nextafter(x, -std::numeric_limits<TestType>::infinity()));
+  }
+  checkKernel(TestType(0));
+  checkKernel(TestType(-0.0));
+  checkKernel(TestType(1e-30));
+}
+
+TEMPLATE_TEST_CASE("sinCos falls back to the C library outside its range and for NaN", "[trig]", float,
+                   double) {
+  TestType s, c;
+  for (TestType x : {TestType(40), TestType(-1000), TestType(1e6)}) {
+    fingersmc::detail::sinCos(x, s, c);
+    CHECK(s == std::sin(x));  // exact: the same library call
+    CHECK(c == std::cos(x));
+  }
+  fingersmc::detail::sinCos(std::numeric_limits<TestType>::quiet_NaN(), s, c);
+  CHECK(std::isnan(s));
+  CHECK(std::isnan(c));
+  fingersmc::detail::sinCos(std::numeric_limits<TestType>::infinity(), s, c);
+  CHECK(std::isnan(s));
+  CHECK(std::isnan(c));
+}
+
+TEMPLATE_TEST_CASE("Trig's sums equal sin and cos of the summed angles", "[trig]", float, double) {
+  // The addition theorems add a few roundings: 8 eps absolute for values
+  // bounded by 1.
+  const TestType tol = TestType(8) * std::numeric_limits<TestType>::epsilon();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> d(-3.0, 3.0);
+  for (int i = 0; i < 10000; ++i) {
+    const fingersmc::JointVector<TestType> th(static_cast<TestType>(d(rng)), static_cast<TestType>(d(rng)),
+                                              static_cast<TestType>(d(rng)));
+    const fingersmc::Trig<TestType> t(th);
+    const long double a12 = static_cast<long double>(th(0)) + th(1);
+    const long double a23 = static_cast<long double>(th(1)) + th(2);
+    const long double a123 = a12 + th(2);
+    CHECK(std::abs(t.s12 - static_cast<TestType>(std::sin(a12))) <= tol);
+    CHECK(std::abs(t.c12 - static_cast<TestType>(std::cos(a12))) <= tol);
+    CHECK(std::abs(t.s23 - static_cast<TestType>(std::sin(a23))) <= tol);
+    CHECK(std::abs(t.c23 - static_cast<TestType>(std::cos(a23))) <= tol);
+    CHECK(std::abs(t.s123 - static_cast<TestType>(std::sin(a123))) <= tol);
+    CHECK(std::abs(t.c123 - static_cast<TestType>(std::cos(a123))) <= tol);
+  }
+}

@@ -1,0 +1,1 @@
+fingersmc_add_test(test_trig SOURCES test_trig.cpp)
