@@ -51,6 +51,11 @@ target_include_directories(fingersmc_core INTERFACE
 target_link_libraries(fingersmc_core INTERFACE Eigen3::Eigen)
 target_compile_features(fingersmc_core INTERFACE cxx_std_17)
 
+# Before apps/ and src/, so that their smoke tests register with ctest.
+if(FINGERSMC_BUILD_TESTS)
+  enable_testing()
+endif()
+
 set(FINGERSMC_EXPORT_TARGETS fingersmc_core)
 add_subdirectory(src)
 add_subdirectory(apps)
@@ -75,6 +80,5 @@ install(FILES ${PROJECT_BINARY_DIR}/fingersmcConfig.cmake ${PROJECT_BINARY_DIR}/
 install(FILES data/index_finger_closing.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/fingersmc)
 
 if(FINGERSMC_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

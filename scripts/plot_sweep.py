@@ -87,8 +87,9 @@ def plot(datasets, bounds, out, title):
         ax.axvline(bounds[j], color="k", linestyle="--", linewidth=1.2)
         ax.text(bounds[j], ax.get_ylim()[1] * 0.95, " paper bound %g deg" % bounds[j], va="top", fontsize=8)
         ax.set_xscale("log")
-        # Plain numbers at a few decades' 1-2-5 steps; no minor labels.
-        ticks = [m * 10.0 ** e for e in range(-4, 3) for m in (1, 2, 5) if lo <= m * 10.0 ** e <= hi]
+        # Plain numbers at 1-2-5 steps (decades only over a wide range).
+        steps = (1, 2, 5) if hi / lo < 300 else (1,)
+        ticks = [m * 10.0 ** e for e in range(-5, 7) for m in steps if lo <= m * 10.0 ** e <= hi]
         ax.xaxis.set_major_locator(matplotlib.ticker.FixedLocator(ticks))
         ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda x, _p: "%g" % x))
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())

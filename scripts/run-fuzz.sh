@@ -52,11 +52,13 @@ for t in "${targets[@]}"; do
 done
 
 mkdir -p "$build_dir"
+# Warnings are not errors here: clang warns about other things than the
+# gcc build CI checks, and a warning is no reason to skip fuzzing.
 cmake -S "$here" -B "$build_dir" -G Ninja \
   -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link -DFINGERSMC_SANITIZE=ON -DFINGERSMC_FUZZ=ON \
   -DFINGERSMC_BUILD_SIM=OFF -DFINGERSMC_BUILD_BENCHMARKS=OFF -DFINGERSMC_NESTED_TESTS=OFF \
-  -DFINGERSMC_WARNINGS_AS_ERRORS=ON >"$build_dir/fuzz-configure.log" 2>&1 || {
+  -DFINGERSMC_WARNINGS_AS_ERRORS=OFF >"$build_dir/fuzz-configure.log" 2>&1 || {
   cat "$build_dir/fuzz-configure.log" >&2; echo "run-fuzz.sh: configure failed" >&2; exit 1; }
 cmake --build "$build_dir" --target "${targets[@]}"
 

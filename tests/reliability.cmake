@@ -90,6 +90,14 @@ if(TARGET finger_sweep AND TARGET finger_sim AND FINGERSMC_SYSTEM_PYTHON3)
   set_tests_properties(sweep_properties PROPERTIES LABELS "reliability;sweep" TIMEOUT 600)
 endif()
 
+# ---- library error messages stay one short printable line -------------------
+if(TARGET fingersmc::io)
+  fingersmc_add_test(test_input_messages
+    SOURCES ${FINGERSMC_RELIABILITY_DIR}/test_input_messages.cpp
+    LIBS fingersmc::io
+    LABELS "reliability")
+endif()
+
 # ---- the fault flag end to end through the simulator -------------------------
 if(TARGET fingersmc::sim AND TARGET fingersmc::io)
   fingersmc_add_test(test_fault_flag_end_to_end

@@ -284,6 +284,7 @@ TEST_CASE("energy balance with the fault: change of T + V equals input work + fa
     // integrator's rtol 1e-10; a wrong holding torque or a missed event
     // leaves an imbalance of the order of the fault work (~1e-2 of it).
     const double scale = std::max({std::abs(w.input_work_J), std::abs(w.fault_work_J), w.viscous_loss_J});
+    INFO("imbalance " << std::abs(de - balance) << " J of work scale " << scale << " J");
     CHECK(std::abs(de - balance) < 1e-9 * scale + 1e-15);
     CHECK(std::abs(w.fault_work_J) > 1e-3 * scale);  // the fault's share is not negligible
   }

@@ -229,3 +229,17 @@ TEST_CASE("fit rejects an order outside 0..kMaxOrder and too few samples") {
   nan.theta_rad[4](1) = std::nan("");
   CHECK_THROWS_WITH(fitReference(nan, 2), "synthetic: sample 4 is not finite");
 }
+
+TEST_CASE("fit reports values it cannot represent instead of returning infinities") {
+  ReferenceData d;
+  d.path = "big.csv";
+  d.t_s = {0.0, 1.0, 2.0};
+  d.theta_rad = {JointVector<double>(0, 0, 0), JointVector<double>(1e308, 0, 0),
+                 JointVector<double>(-1e308, 0, 0)};
+  CHECK_THROWS_WITH(fitReference(d, 2), "big.csv: the fit is not finite: angles too large");
+  // Times at the ends of the double range still give a finite scaling.
+  d.t_s = {-1e308, 0.0, 1e308};
+  d.theta_rad = {JointVector<double>(0, 0, 0), JointVector<double>(1, 1, 1), JointVector<double>(2, 2, 2)};
+  const auto fit = fitReference(d, 1);
+  CHECK(fit.polynomial.evaluate(0.0).theta.isApprox(JointVector<double>(1, 1, 1), 1e-12));
+}

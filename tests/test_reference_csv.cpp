@@ -166,3 +166,22 @@ TEST_CASE("a long bad field is shortened in the message") {
   const InputError e = errorOf("t_s,mcp_deg,pip_deg,dip_deg\n0,1,2," + junk + "\n");
   CHECK(e.problem() == "not a number: \"" + std::string(40, 'x') + "...\"");
 }
+
+TEST_CASE("bytes that are not printable ASCII are escaped in the message") {
+  // The message is one printable line even for a binary file: a terminal
+  // must not receive control codes from it.
+  const InputError e = errorOf("t_s,mcp_deg,pip_deg,dip_deg\n0,1\x1b[2J,2,\xff\n");
+  CHECK(std::string(e.what()) == "data.csv:2: field 'mcp_deg': not a number: \"1\\x1b[2J\"");
+}
+
+TEST_CASE("a missing column lists a long header only in part") {
+  std::string header;
+  for (int i = 0; i < 1000; ++i) header += "col" + std::to_string(i) + ",";
+  const InputError e = errorOf(header + "t_s\n");
+  const std::string msg = e.what();
+  CHECK(e.field() == "mcp_deg");
+  CHECK_THAT(msg,
+             Catch::StartsWith("data.csv:1: field 'mcp_deg': missing column (the header has: col0,col1,"));
+  CHECK_THAT(msg, Catch::EndsWith(",... (1001 fields))"));
+  CHECK(msg.size() < 200);
+}

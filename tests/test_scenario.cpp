@@ -293,19 +293,26 @@ TEST_CASE("the runner drives the selected controller with the scenario's dt, mod
   o.duration_s = 0.6;
   o.dt_s = 0.5e-3;  // not the controllers' default: the runner must put it in
   double worst_max_error_deg = 0;
-  for (ControllerKind k : {ControllerKind::smc, ControllerKind::smc_model, ControllerKind::ctc, ControllerKind::pid}) {
+  for (ControllerKind k :
+       {ControllerKind::smc, ControllerKind::smc_model, ControllerKind::ctc, ControllerKind::pid}) {
     o.controller = k;
     const ScenarioResult r = runScenario(o);
     // Exact replay: the same arithmetic on the same inputs, so 0 up to
     // nothing; 1e-15 N m allows for nothing but a reordering by the compiler.
     double d = 0;
     switch (k) {
-      case ControllerKind::smc: d = replayDifference<fingersmc::SlidingModeController<double>>(r, o, o.smc); break;
+      case ControllerKind::smc:
+        d = replayDifference<fingersmc::SlidingModeController<double>>(r, o, o.smc);
+        break;
       case ControllerKind::smc_model:
         d = replayDifference<fingersmc::ModelSlidingModeController<double>>(r, o, o.smc_model);
         break;
-      case ControllerKind::ctc: d = replayDifference<fingersmc::ComputedTorqueController<double>>(r, o, o.ctc); break;
-      case ControllerKind::pid: d = replayDifference<fingersmc::PidController<double>>(r, o, o.pid); break;
+      case ControllerKind::ctc:
+        d = replayDifference<fingersmc::ComputedTorqueController<double>>(r, o, o.ctc);
+        break;
+      case ControllerKind::pid:
+        d = replayDifference<fingersmc::PidController<double>>(r, o, o.pid);
+        break;
     }
     INFO("controller " << toString(k));
     CHECK(d <= 1e-15);

@@ -7,6 +7,13 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _fingersmc_bench_config)
 set(FINGERSMC_BENCH_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_fingersmc_bench_config}}")
 string(STRIP "${FINGERSMC_BENCH_CXX_FLAGS}" FINGERSMC_BENCH_CXX_FLAGS)
 
+# Runs one benchmark binary for a few milliseconds per benchmark: it must
+# start, pass its own start-up checks and finish without error.
+function(fingersmc_add_benchmark_smoke_test name)
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.002 ${ARGN})
+  set_tests_properties(${name}_smoke PROPERTIES LABELS "benchmark_smoke" TIMEOUT 60)
+endfunction()
+
 # fingersmc_add_benchmark(name SOURCES ... [LIBS ...] [OPTIONS ...] [SMOKE_ARGS ...])
 function(fingersmc_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;OPTIONS;SMOKE_ARGS" ${ARGN})
@@ -16,24 +23,11 @@ function(fingersmc_add_benchmark name)
   string(REPLACE ";" " " _opts "${ARG_OPTIONS}")
   string(STRIP "${FINGERSMC_BENCH_CXX_FLAGS} ${_opts}" _flags)
   target_compile_definitions(${name} PRIVATE "FINGERSMC_BENCH_CXX_FLAGS=\"${_flags}\"")
-  # The smoke run is added to the top directory, where enable_testing() is
-  # called after apps/ is configured (a test added here would be dropped).
-  # EVAL expands ${name} now; a deferred call's arguments would be read later.
   if(FINGERSMC_BUILD_TESTS)
-    set(_smoke "")
-    foreach(a IN LISTS ARG_SMOKE_ARGS)
-      string(APPEND _smoke " [[${a}]]")
-    endforeach()
-    cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL fingersmc_add_benchmark_smoke_test [[${name}]]${_smoke})")
+    fingersmc_add_benchmark_smoke_test(${name} ${ARG_SMOKE_ARGS})
   endif()
 endfunction()
 
-# Runs one benchmark binary for a few milliseconds per benchmark: it must
-# start, pass its own start-up checks and finish without error.
-function(fingersmc_add_benchmark_smoke_test name)
-  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.002 ${ARGN})
-  set_tests_properties(${name}_smoke PROPERTIES LABELS "benchmark_smoke" TIMEOUT 60)
-endfunction()
 
 fingersmc_add_benchmark(fingersmc_bench_core SOURCES bench_core.cpp)
 

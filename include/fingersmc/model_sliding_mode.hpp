@@ -4,11 +4,7 @@
 // place of the paper's filter (eq. (15)).
 #pragma once
 
-#include <cstdint>
-
-#include "fingersmc/dynamics.hpp"
-#include "fingersmc/safety.hpp"
-#include "fingersmc/tendons.hpp"
+#include "fingersmc/controller_base.hpp"
 
 namespace fingersmc {
 
@@ -26,7 +22,10 @@ namespace fingersmc {
 /// what the paper's filter avoids: compare them under a model mismatch.
 /// Constant time, no heap, no exceptions, no virtual calls.
 template <class Scalar>
-class ModelSlidingModeController {
+class ModelSlidingModeController : public ControllerBase<ModelSlidingModeController<Scalar>, Scalar> {
+  using Base = ControllerBase<ModelSlidingModeController<Scalar>, Scalar>;
+  friend Base;
+
  public:
   struct Options {
     /// Lambda: sliding-surface slopes [1/s]. Default 50 on every joint, as
@@ -77,116 +76,37 @@ class ModelSlidingModeController {
 
   /// Takes the options as given; call validate(options) first when they
   /// come from outside (invalid options give a controller that faults).
+  /// sigma() is sigma_k [rad/s], uEqHat() the computed u_eq_k [N m].
   explicit ModelSlidingModeController(const Options& options) noexcept
-      : options_(options), model_(options.model), valid_(validate(options).ok()) {}
+      : Base(options.model, validate(options).ok()), options_(options) {}
 
   const Options& options() const noexcept { return options_; }
-  const Model<Scalar>& model() const noexcept { return model_; }
-
-  /// Starts a run at tick 0. The held output (what a fault at the first
-  /// step returns) starts at G(theta0) of the model: the finger holding
-  /// itself against gravity.
-  void reset(const JointVector<Scalar>& theta0) noexcept {
-    u_ = theta0.allFinite() ? gravityVector(model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
-    u_eq_ = u_;
-    sigma_.setZero();
-    tick_ = 0;
-    fault_ = false;
-    fault_count_ = 0;
-    status_ = Status::ok;
-    started_ = true;
-  }
-
-  /// One sample: the measured state and the reference at t_k in, u_k out.
-  /// A NaN, infinite or absurd input holds the previous output and raises
-  /// fault().
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref) noexcept {
-    const Trig<Scalar> t(x.theta);
-    stepWithTrig(x, ref, t);
-    return u_;
-  }
-
-  /// step() that also turns u_k into pull-only tendon forces, sharing the
-  /// sines and cosines; on a fault the forces hold the pretension.
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                           TendonForces<Scalar>& forces) noexcept {
-    const Trig<Scalar> t(x.theta);
-    stepWithTrig(x, ref, t);
-    if (fault_) {
-      forces.flexor.setConstant(options_.allocation.pretension_N);
-      forces.extensor.setConstant(options_.allocation.pretension_N);
-      allocation_status_ = Status::non_finite;
-    } else {
-      allocation_status_ = allocateTendonForces(tendonMap(model_, t), u_, options_.allocation, forces);
-    }
-    return u_;
-  }
-
-  /// sigma_k of the last step [rad/s].
-  const JointVector<Scalar>& sigma() const noexcept { return sigma_; }
-  /// The computed equivalent control u_eq_k of the last step [N m].
-  const JointVector<Scalar>& uEqHat() const noexcept { return u_eq_; }
-  /// u_k of the last step [N m].
-  const JointVector<Scalar>& u() const noexcept { return u_; }
-  /// True when the last step faulted (bad input or invalid options).
-  bool fault() const noexcept { return fault_; }
-  /// Number of faulted steps since reset().
-  std::uint32_t faultCount() const noexcept { return fault_count_; }
-  /// Status of the last step: ok, clipped, non_finite or invalid_argument.
-  Status status() const noexcept { return status_; }
-  /// Status of the last tendon allocation.
-  Status allocationStatus() const noexcept { return allocation_status_; }
-  /// Number of steps taken since reset(): the sample index k of the next step.
-  std::uint32_t tick() const noexcept { return tick_; }
 
  private:
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                    const Trig<Scalar>& t) noexcept {
-    if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
-    ++tick_;
-    if (!valid_ || !detail::plausible(options_.safety, x, ref)) {
-      fault_ = true;
-      ++fault_count_;
-      status_ = valid_ ? Status::non_finite : Status::invalid_argument;
-      if (!valid_) u_.setZero();
-      return;
-    }
-    const JointVector<Scalar> e = ref.theta - x.theta;
-    const JointVector<Scalar> de = ref.omega - x.omega;
-    const JointVector<Scalar> sigma = options_.lambda_per_s.cwiseProduct(e) + de;  // eq. (5)
-    const JointMatrix<Scalar> M = massMatrix(model_, t);
-    const JointVector<Scalar> u_eq = M * (ref.alpha + options_.lambda_per_s.cwiseProduct(de)) +
-                                     coriolisVector(model_, t, x.omega) +
-                                     gravityVector(model_, t);  // eq. (12)
-    // Phi sat(sigma / Phi) = clamp(sigma, -Phi, Phi); exact for Phi = inf.
-    const JointVector<Scalar> layer = options_.boundary_layer_rad_s;
-    const JointVector<Scalar> s_sat = sigma.cwiseMin(layer).cwiseMax(-layer);
-    JointVector<Scalar> u = u_eq + M * options_.gamma_per_s.cwiseProduct(s_sat);  // eq. (14)
-    if (!u.allFinite()) {
-      fault_ = true;
-      ++fault_count_;
-      status_ = Status::non_finite;
-      return;
-    }
-    status_ = detail::clampTorque(options_.safety, u);
-    fault_ = false;
-    sigma_ = sigma;
-    u_eq_ = u_eq;
-    u_ = u;
+  // The held output (what a fault at the first step returns) starts at
+  // G(theta0) of the model: the finger holding itself against gravity.
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0) noexcept {
+    u0 = theta0.allFinite() ? gravityVector(this->model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
+    u_eq_hat0 = u0;
   }
 
+  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
+               ControlProposal<Scalar>& p) const noexcept {
+    const JointVector<Scalar> e = ref.theta - x.theta;
+    const JointVector<Scalar> de = ref.omega - x.omega;
+    p.sigma = options_.lambda_per_s.cwiseProduct(e) + de;  // eq. (5)
+    const JointMatrix<Scalar> M = massMatrix(this->model_, t);
+    p.u_eq_hat = M * (ref.alpha + options_.lambda_per_s.cwiseProduct(de)) + coriolisVector(this->model_, t, x.omega) +
+                 gravityVector(this->model_, t);  // eq. (12)
+    // Phi sat(sigma / Phi) = clamp(sigma, -Phi, Phi); exact for Phi = inf.
+    const JointVector<Scalar> layer = options_.boundary_layer_rad_s;
+    const JointVector<Scalar> s_sat = p.sigma.cwiseMin(layer).cwiseMax(-layer);
+    p.u = p.u_eq_hat + M * options_.gamma_per_s.cwiseProduct(s_sat);  // eq. (14)
+  }
+
+  void accept(const JointVector<Scalar>&, ControlProposal<Scalar>&, Status&) noexcept {}
+
   Options options_;
-  Model<Scalar> model_;
-  bool valid_ = false;
-  JointVector<Scalar> sigma_ = JointVector<Scalar>::Zero();
-  JointVector<Scalar> u_eq_ = JointVector<Scalar>::Zero();
-  JointVector<Scalar> u_ = JointVector<Scalar>::Zero();
-  std::uint32_t tick_ = 0;
-  std::uint32_t fault_count_ = 0;
-  bool fault_ = false;
-  bool started_ = false;
-  Status status_ = Status::ok;
-  Status allocation_status_ = Status::ok;
 };
 
 }  // namespace fingersmc

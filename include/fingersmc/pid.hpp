@@ -4,11 +4,7 @@
 // paper argues for: SMC against PID under parameter variation).
 #pragma once
 
-#include <cstdint>
-
-#include "fingersmc/dynamics.hpp"
-#include "fingersmc/safety.hpp"
-#include "fingersmc/tendons.hpp"
+#include "fingersmc/controller_base.hpp"
 
 namespace fingersmc {
 
@@ -33,7 +29,10 @@ namespace fingersmc {
 /// its effective inertia 1 / (M^-1)_22 is 2.5e-7 kg m^2, a fifth of M_22);
 /// each joint alone tolerates about 2x. Faster loops allow higher gains.
 template <class Scalar>
-class PidController {
+class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
+  using Base = ControllerBase<PidController<Scalar>, Scalar>;
+  friend Base;
+
  public:
   struct Options {
     /// Kp: proportional gains [N m / rad]. Default (0.15, 0.02, 0.006).
@@ -90,132 +89,61 @@ class PidController {
 
   /// Takes the options as given; call validate(options) first when they
   /// come from outside (invalid options give a controller that faults).
+  /// sigma() is the feedback torque Kp e_k + I_k + Kd e'_k [N m] (there is
+  /// no sliding variable; it is zero when tracking is perfect and no
+  /// integral is needed); uEqHat() the gravity feed-forward G(th_k) [N m]
+  /// (zero without feed-forward).
   explicit PidController(const Options& options) noexcept
-      : options_(options), model_(options.model), valid_(validate(options).ok()) {}
+      : Base(options.model, validate(options).ok()), options_(options) {}
 
   const Options& options() const noexcept { return options_; }
-  const Model<Scalar>& model() const noexcept { return model_; }
-
-  /// Starts a run at tick 0 with a zero integral; the held output starts at
-  /// the gravity feed-forward G(theta0) (zero without feed-forward).
-  void reset(const JointVector<Scalar>& theta0) noexcept {
-    u_ff_ = options_.gravity_feedforward && theta0.allFinite() ? gravityVector(model_, Trig<Scalar>(theta0))
-                                                               : JointVector<Scalar>::Zero();
-    u_ = u_ff_;
-    integral_.setZero();
-    feedback_.setZero();
-    tick_ = 0;
-    fault_ = false;
-    fault_count_ = 0;
-    status_ = Status::ok;
-    started_ = true;
-  }
-
-  /// One sample: the measured state and the reference at t_k in, u_k out.
-  /// A NaN, infinite or absurd input holds the previous output (and the
-  /// integral) and raises fault().
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref) noexcept {
-    const Trig<Scalar> t(x.theta);
-    stepWithTrig(x, ref, t);
-    return u_;
-  }
-
-  /// step() that also turns u_k into pull-only tendon forces, sharing the
-  /// sines and cosines; on a fault the forces hold the pretension.
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                           TendonForces<Scalar>& forces) noexcept {
-    const Trig<Scalar> t(x.theta);
-    stepWithTrig(x, ref, t);
-    if (fault_) {
-      forces.flexor.setConstant(options_.allocation.pretension_N);
-      forces.extensor.setConstant(options_.allocation.pretension_N);
-      allocation_status_ = Status::non_finite;
-    } else {
-      allocation_status_ = allocateTendonForces(tendonMap(model_, t), u_, options_.allocation, forces);
-    }
-    return u_;
-  }
-
-  /// The feedback torque Kp e_k + I_k + Kd e'_k of the last step [N m]
-  /// (there is no sliding variable; this is zero when tracking is perfect
-  /// and no integral is needed).
-  const JointVector<Scalar>& sigma() const noexcept { return feedback_; }
-  /// The gravity feed-forward G(th_k) of the last step [N m] (zero without
-  /// feed-forward): u_k minus the feedback before the output limit.
-  const JointVector<Scalar>& uEqHat() const noexcept { return u_ff_; }
   /// The integral torque I_k [N m].
   const JointVector<Scalar>& integral() const noexcept { return integral_; }
-  /// u_k of the last step [N m].
-  const JointVector<Scalar>& u() const noexcept { return u_; }
-  /// True when the last step faulted (bad input or invalid options).
-  bool fault() const noexcept { return fault_; }
-  /// Number of faulted steps since reset().
-  std::uint32_t faultCount() const noexcept { return fault_count_; }
-  /// Status of the last step: ok, clipped, non_finite or invalid_argument.
-  Status status() const noexcept { return status_; }
-  /// Status of the last tendon allocation.
-  Status allocationStatus() const noexcept { return allocation_status_; }
-  /// Number of steps taken since reset(): the sample index k of the next step.
-  std::uint32_t tick() const noexcept { return tick_; }
 
  private:
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                    const Trig<Scalar>& t) noexcept {
-    if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
-    ++tick_;
-    if (!valid_ || !detail::plausible(options_.safety, x, ref)) {
-      fault_ = true;
-      ++fault_count_;
-      status_ = valid_ ? Status::non_finite : Status::invalid_argument;
-      if (!valid_) u_.setZero();
-      return;
-    }
+  // A zero integral; the held output starts at the gravity feed-forward.
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0) noexcept {
+    integral_.setZero();
+    u_eq_hat0 = options_.gravity_feedforward && theta0.allFinite() ? gravityVector(this->model_, Trig<Scalar>(theta0))
+                                                                   : JointVector<Scalar>::Zero();
+    u0 = u_eq_hat0;
+  }
+
+  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
+               ControlProposal<Scalar>& p) noexcept {
     const Options& o = options_;
     const JointVector<Scalar> e = ref.theta - x.theta;
     const JointVector<Scalar> de = ref.omega - x.omega;
     const JointVector<Scalar> grown = integral_ + o.dt_s * o.ki_Nm_per_rad_s.cwiseProduct(e);
-    JointVector<Scalar> integral = grown.cwiseMin(o.integral_limit_Nm).cwiseMax(-o.integral_limit_Nm);
-    const JointVector<Scalar> u_ff =
-        o.gravity_feedforward ? gravityVector(model_, t) : JointVector<Scalar>::Zero();
-    const JointVector<Scalar> pd = o.kp_Nm_per_rad.cwiseProduct(e) + o.kd_Nms_per_rad.cwiseProduct(de);
-    JointVector<Scalar> u = u_ff + pd + integral;
-    if (!u.allFinite()) {
-      fault_ = true;
-      ++fault_count_;
-      status_ = Status::non_finite;
-      return;
-    }
-    const JointVector<Scalar> demand = u;
-    status_ = detail::clampTorque(o.safety, u);
-    if (status_ == Status::clipped) {
+    integral_next_ = grown.cwiseMin(o.integral_limit_Nm).cwiseMax(-o.integral_limit_Nm);
+    p.u_eq_hat = o.gravity_feedforward ? gravityVector(this->model_, t) : JointVector<Scalar>::Zero();
+    pd_ = o.kp_Nm_per_rad.cwiseProduct(e) + o.kd_Nms_per_rad.cwiseProduct(de);
+    p.sigma = pd_ + integral_next_;
+    p.u = p.u_eq_hat + pd_ + integral_next_;
+  }
+
+  void accept(const JointVector<Scalar>& demand, ControlProposal<Scalar>& p, Status& status) noexcept {
+    if (status == Status::clipped) {
       // Conditional integration: a joint held at its output limit does not
       // wind its integral further in the direction of the limit.
       for (int i = 0; i < kJoints; ++i) {
-        const bool clipped = u(i) != demand(i);
-        const bool winding = (integral(i) - integral_(i)) * demand(i) > Scalar(0);
-        if (clipped && winding) integral(i) = integral_(i);
+        const bool clipped = p.u(i) != demand(i);
+        const bool winding = (integral_next_(i) - integral_(i)) * demand(i) > Scalar(0);
+        if (clipped && winding) integral_next_(i) = integral_(i);
       }
+      // The output follows the integral actually kept (it may fall back
+      // inside the limit).
+      p.sigma = pd_ + integral_next_;
+      p.u = p.u_eq_hat + pd_ + integral_next_;
+      status = detail::clampTorque(options_.safety, p.u);
     }
-    fault_ = false;
-    integral_ = integral;
-    feedback_ = pd + integral;
-    u_ff_ = u_ff;
-    u_ = u;
+    integral_ = integral_next_;
   }
 
   Options options_;
-  Model<Scalar> model_;
-  bool valid_ = false;
   JointVector<Scalar> integral_ = JointVector<Scalar>::Zero();
-  JointVector<Scalar> feedback_ = JointVector<Scalar>::Zero();
-  JointVector<Scalar> u_ff_ = JointVector<Scalar>::Zero();
-  JointVector<Scalar> u_ = JointVector<Scalar>::Zero();
-  std::uint32_t tick_ = 0;
-  std::uint32_t fault_count_ = 0;
-  bool fault_ = false;
-  bool started_ = false;
-  Status status_ = Status::ok;
-  Status allocation_status_ = Status::ok;
+  JointVector<Scalar> integral_next_ = JointVector<Scalar>::Zero();  // proposed I_k, kept by accept()
+  JointVector<Scalar> pd_ = JointVector<Scalar>::Zero();             // Kp e_k + Kd e'_k of the proposal
 };
 
 }  // namespace fingersmc

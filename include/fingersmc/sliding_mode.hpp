@@ -6,10 +6,8 @@
 
 #include <cstdint>
 
-#include "fingersmc/dynamics.hpp"
+#include "fingersmc/controller_base.hpp"
 #include "fingersmc/filter.hpp"
-#include "fingersmc/safety.hpp"
-#include "fingersmc/tendons.hpp"
 
 namespace fingersmc {
 
@@ -26,7 +24,10 @@ enum class FilterStart : std::uint8_t {
 /// with M from the controller's own model, which may differ from the plant.
 /// Constant time, no heap, no exceptions, no virtual calls.
 template <class Scalar>
-class SlidingModeController {
+class SlidingModeController : public ControllerBase<SlidingModeController<Scalar>, Scalar> {
+  using Base = ControllerBase<SlidingModeController<Scalar>, Scalar>;
+  friend Base;
+
  public:
   struct Options {
     /// Lambda: sliding-surface slopes [1/s]. Default 50 on every joint
@@ -76,117 +77,38 @@ class SlidingModeController {
 
   /// Takes the options as given; call validate(options) first when they
   /// come from outside (invalid options give a controller that faults).
+  /// sigma() is sigma_k [rad/s], uEqHat() the filtered u_eq_hat_k [N m].
   explicit SlidingModeController(const Options& options) noexcept
-      : options_(options), model_(options.model), valid_(validate(options).ok()) {
-    pole_ = fingersmc::filterPole<Scalar>(options_.discretization, options_.dt_s, options_.filter_tau_s);
-  }
+      : Base(options.model, validate(options).ok()),
+        options_(options),
+        pole_(fingersmc::filterPole<Scalar>(options.discretization, options.dt_s, options.filter_tau_s)) {}
 
   const Options& options() const noexcept { return options_; }
-  const Model<Scalar>& model() const noexcept { return model_; }
-
-  /// Starts a run at tick 0 from the measured initial angles (used for the
-  /// gravity start of the filter).
-  void reset(const JointVector<Scalar>& theta0) noexcept {
-    const JointVector<Scalar> start = options_.filter_start == FilterStart::gravity && theta0.allFinite()
-                                          ? gravityVector(model_, Trig<Scalar>(theta0))
-                                          : JointVector<Scalar>::Zero();
-    u_eq_hat_ = start;
-    u_ = start;
-    sigma_.setZero();
-    tick_ = 0;
-    fault_ = false;
-    fault_count_ = 0;
-    status_ = Status::ok;
-    started_ = true;
-  }
-
-  /// One sample: the measured state at t_k and the reference at t_k in,
-  /// the torque u_k to hold over [t_k, t_k+1) out. A NaN, infinite or
-  /// absurd input holds the previous output and raises fault().
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref) noexcept {
-    const Trig<Scalar> t(x.theta);
-    stepWithTrig(x, ref, t);
-    return u_;
-  }
-
-  /// step() that also turns u_k into pull-only tendon forces, sharing the
-  /// sines and cosines between M(th) and R(th). On a fault the forces hold
-  /// the pretension.
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                           TendonForces<Scalar>& forces) noexcept {
-    const Trig<Scalar> t(x.theta);
-    stepWithTrig(x, ref, t);
-    if (fault_) {
-      forces.flexor.setConstant(options_.allocation.pretension_N);
-      forces.extensor.setConstant(options_.allocation.pretension_N);
-      allocation_status_ = Status::non_finite;
-    } else {
-      allocation_status_ = allocateTendonForces(tendonMap(model_, t), u_, options_.allocation, forces);
-    }
-    return u_;
-  }
-
-  /// sigma_k of the last step [rad/s].
-  const JointVector<Scalar>& sigma() const noexcept { return sigma_; }
-  /// u_eq_hat_k of the last step [N m].
-  const JointVector<Scalar>& uEqHat() const noexcept { return u_eq_hat_; }
-  /// u_k of the last step [N m].
-  const JointVector<Scalar>& u() const noexcept { return u_; }
-  /// True when the last step faulted (bad input or invalid options).
-  bool fault() const noexcept { return fault_; }
-  /// Number of faulted steps since reset().
-  std::uint32_t faultCount() const noexcept { return fault_count_; }
-  /// Status of the last step: ok, clipped (torque limit), non_finite
-  /// (input rejected) or invalid_argument (options did not validate).
-  Status status() const noexcept { return status_; }
-  /// Status of the last tendon allocation.
-  Status allocationStatus() const noexcept { return allocation_status_; }
-  /// Number of steps taken since reset(): the sample index k of the next step.
-  std::uint32_t tick() const noexcept { return tick_; }
   /// The filter pole p (spec 5).
   Scalar filterPole() const noexcept { return pole_; }
 
  private:
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t) noexcept {
-    if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
-    ++tick_;
-    if (!valid_ || !detail::plausible(options_.safety, x, ref)) {
-      // Hold the last (finite) output and leave the filter untouched.
-      fault_ = true;
-      ++fault_count_;
-      status_ = valid_ ? Status::non_finite : Status::invalid_argument;
-      if (!valid_) u_.setZero();
-      return;
-    }
-    const JointVector<Scalar> sigma = options_.lambda_per_s.cwiseProduct(ref.theta - x.theta) + (ref.omega - x.omega);
-    const JointVector<Scalar> u_eq_hat = filterStep(pole_, u_eq_hat_, u_);  // eq. (15), spec 5
-    JointVector<Scalar> u = u_eq_hat + massMatrix(model_, t) * options_.gamma_per_s.cwiseProduct(sigma);  // eq. (16)
-    if (!u.allFinite()) {
-      fault_ = true;
-      ++fault_count_;
-      status_ = Status::non_finite;
-      return;
-    }
-    status_ = detail::clampTorque(options_.safety, u);
-    fault_ = false;
-    sigma_ = sigma;
-    u_eq_hat_ = u_eq_hat;
-    u_ = u;
+  // u_eq_hat and u_{-1} both start at G(th(0)) of the controller's model,
+  // or at zero for a cold start (spec 7).
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0) noexcept {
+    u0 = options_.filter_start == FilterStart::gravity && theta0.allFinite()
+             ? gravityVector(this->model_, Trig<Scalar>(theta0))
+             : JointVector<Scalar>::Zero();
+    u_eq_hat0 = u0;
   }
 
+  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
+               ControlProposal<Scalar>& p) const noexcept {
+    p.sigma = options_.lambda_per_s.cwiseProduct(ref.theta - x.theta) + (ref.omega - x.omega);  // eq. (5)
+    p.u_eq_hat = filterStep(pole_, this->u_eq_hat_, this->u_);                                 // eq. (15), spec 5
+    p.u = p.u_eq_hat + massMatrix(this->model_, t) * options_.gamma_per_s.cwiseProduct(p.sigma);  // eq. (16)
+  }
+
+  // The filter's state is u_eq_hat_ and u_ themselves: nothing else to keep.
+  void accept(const JointVector<Scalar>&, ControlProposal<Scalar>&, Status&) noexcept {}
+
   Options options_;
-  Model<Scalar> model_;
-  bool valid_ = false;
-  Scalar pole_ = Scalar(0);
-  JointVector<Scalar> sigma_ = JointVector<Scalar>::Zero();
-  JointVector<Scalar> u_eq_hat_ = JointVector<Scalar>::Zero();
-  JointVector<Scalar> u_ = JointVector<Scalar>::Zero();  // u_{k-1} before a step, u_k after
-  std::uint32_t tick_ = 0;
-  std::uint32_t fault_count_ = 0;
-  bool fault_ = false;
-  bool started_ = false;
-  Status status_ = Status::ok;
-  Status allocation_status_ = Status::ok;
+  Scalar pole_;
 };
 
 }  // namespace fingersmc

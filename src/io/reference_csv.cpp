@@ -38,20 +38,41 @@ std::vector<std::string_view> splitFields(std::string_view line) {
   }
 }
 
-// Shows a field in a message: quoted, and cut short when it is long.
-std::string quoted(std::string_view s) {
-  constexpr std::size_t kMax = 40;
-  std::string q = "\"";
-  q += s.size() > kMax ? std::string(s.substr(0, kMax)) + "..." : std::string(s);
-  q += "\"";
-  return q;
+// A field as it may appear in a one-line message: printable ASCII, other
+// bytes as \xHH (a binary file must not put control codes on the user's
+// terminal), cut short after max_chars input characters.
+std::string printable(std::string_view s, std::size_t max_chars) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < s.size() && i < max_chars; ++i) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    if (b >= 0x20 && b < 0x7F) {
+      out += static_cast<char>(b);
+    } else {
+      out += "\\x";
+      out += kHex[b >> 4];
+      out += kHex[b & 0xF];
+    }
+  }
+  if (s.size() > max_chars) out += "...";
+  return out;
 }
 
+// Shows a field in a message: quoted, printable, at most 40 characters.
+std::string quoted(std::string_view s) { return "\"" + printable(s, 40) + "\""; }
+
+// The header's names for a message: the first ones, up to about 80
+// characters, then how many there are in all.
 std::string joined(const std::vector<std::string_view>& names) {
+  constexpr std::size_t kMax = 80;
   std::string s;
   for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string name = printable(names[i], 20);
+    if (s.size() + name.size() + 1 > kMax) {
+      return s + ",... (" + std::to_string(names.size()) + " fields)";
+    }
     if (i > 0) s += ",";
-    s += std::string(names[i]);
+    s += name;
   }
   return s;
 }

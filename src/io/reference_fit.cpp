@@ -43,9 +43,9 @@ ReferenceFit fitReference(const ReferenceData& data, int order) {
   p.order = order;
   p.t_begin_s = data.t_s.front();
   p.t_end_s = data.t_s.back();
-  p.t_mid_s = 0.5 * (p.t_begin_s + p.t_end_s);
+  p.t_mid_s = 0.5 * p.t_begin_s + 0.5 * p.t_end_s;  // no overflow for finite times
   // One sample (order 0) has no span; any positive scale gives s = 0 there.
-  const double half = 0.5 * (p.t_end_s - p.t_begin_s);
+  const double half = 0.5 * p.t_end_s - 0.5 * p.t_begin_s;
   p.half_span_s = half > 0.0 ? half : 1.0;
 
   // Vandermonde matrix in the scaled time s in [-1, 1] (spec 6): well
@@ -78,6 +78,11 @@ ReferenceFit fitReference(const ReferenceData& data, int order) {
       p.coeffs[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = coeffs(j, i);
     }
     fit.rms_residual_rad(i) = std::sqrt(residual.col(i).squaredNorm() / static_cast<double>(n));
+  }
+  // Angles near the range of double (or times a few ulp apart) overflow
+  // in the fit: say so rather than return a polynomial of infinities.
+  if (!coeffs.allFinite() || !fit.rms_residual_rad.allFinite()) {
+    throw InputError(data.path, 0, "", "the fit is not finite: angles too large");
   }
   return fit;
 }

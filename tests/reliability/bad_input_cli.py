@@ -128,7 +128,10 @@ def finger_sim_cases():
         ("duration 1e9", ["--duration", "1e9"]),
         ("duration 1e300 dt 1e-300", ["--duration", "1e300", "--dt", "1e-300"]),
     ]:
-        c.append(("absurd size: " + name, "sim", args, r"^--(dt|duration): .*samples.*GB.* h\b.*limit"))
+        # The estimate (trace size and time) where the sample count is a
+        # number; "too many samples to count" where it overflows.
+        c.append(("absurd size: " + name, "sim", args,
+                  r"^--(dt|duration): .*(samples.*GB.* h\b|too many samples to count).*limit"))
     c.append(("dt longer than duration", "sim", ["--dt", "2"], r"^--dt: .*longer than the duration"))
     # Reference files.
     ref = [

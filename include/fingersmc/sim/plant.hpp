@@ -62,12 +62,13 @@ struct PlantOptions {
   Params<double> params{};
   /// Integrator. Default CVODE (the reference path).
   Integrator integrator = Integrator::cvode;
-  /// CVODE method. Default Adams with functional iteration (measured
-  /// fastest on this loop, see docs/performance.md of the report).
+  /// CVODE method. Default Adams with functional iteration: on the paper
+  /// scenario at rtol 1e-8 it needs 25 steps per sample against 39 for
+  /// BDF/Newton, at about 60% of BDF's cost (the plant is not stiff).
   CvodeMethod cvode_method = CvodeMethod::adams_functional;
   /// Relative tolerance. Default 1e-8: on the paper scenario CVODE
   /// Adams then stays within 1.2e-9 rad of a run at rtol 1e-12 (ERK
-  /// within 1.3e-10 rad); measured figures in docs/performance.md.
+  /// within 1.3e-10 rad; ERK at 1e-7 within 1.4e-9 rad at 2/3 the cost).
   double rtol = 1e-8;
   /// Absolute tolerance on every state component (rad, rad/s; J for the
   /// energy-accounting states). Default 1e-9 (rates are of order 1 rad/s,

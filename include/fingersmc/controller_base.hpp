@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What the four controllers of the library share: the guard of the control
+// path (implausible input holds the last output and raises the fault flag),
+// the torque limits, the sample count, the step that also allocates tendon
+// forces, and the accessors a log reads. Static polymorphism (CRTP): no
+// virtual calls, no heap.
+#pragma once
+
+#include <cstdint>
+
+#include "fingersmc/dynamics.hpp"
+#include "fingersmc/safety.hpp"
+#include "fingersmc/tendons.hpp"
+
+namespace fingersmc {
+
+/// What a controller proposes for one sample, before the torque limits.
+template <class Scalar>
+struct ControlProposal {
+  JointVector<Scalar> u;         ///< the torque u_k [N m]
+  JointVector<Scalar> sigma;     ///< the controller's error signal (sigma_k for the SMCs)
+  JointVector<Scalar> u_eq_hat;  ///< its (estimated or computed) equivalent / feed-forward torque [N m]
+};
+
+/// The shared interface and guard of the controllers. `Derived` provides,
+/// (the hooks private, befriending this class):
+///   - `const Options& options() const` with fields `safety` and `allocation`;
+///   - `void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
+///                 JointVector<Scalar>& u_eq_hat0)`: reset its own state and
+///     give the held output and u_eq_hat at tick 0;
+///   - `void propose(const JointState<Scalar>&, const ReferenceSample<Scalar>&,
+///                   const Trig<Scalar>&, ControlProposal<Scalar>&)`: compute
+///     u_k without committing any state;
+///   - `void accept(const JointVector<Scalar>& demand, ControlProposal<Scalar>&,
+///                  Status& status)`: commit its own state once the limited
+///     torque is known (it may revise the proposal, e.g. anti-windup).
+template <class Derived, class Scalar>
+class ControllerBase {
+ public:
+  /// The model the controller believes in (may differ from the plant).
+  const Model<Scalar>& model() const noexcept { return model_; }
+
+  /// Starts a run at tick 0 from the measured initial angles.
+  void reset(const JointVector<Scalar>& theta0) noexcept {
+    derived().start(theta0, u_, u_eq_hat_);
+    sigma_.setZero();
+    tick_ = 0;
+    fault_count_ = 0;
+    fault_ = false;
+    status_ = Status::ok;
+    allocation_status_ = Status::ok;
+    started_ = true;
+  }
+
+  /// One sample: the measured state at t_k and the reference at t_k in,
+  /// the torque u_k to hold over [t_k, t_k+1) out. A NaN, infinite or
+  /// absurd input holds the previous output, leaves the controller's state
+  /// untouched and raises fault().
+  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref) noexcept {
+    stepWithTrig(x, ref, Trig<Scalar>(x.theta));
+    return u_;
+  }
+
+  /// step() that also turns u_k into pull-only tendon forces, sharing the
+  /// sines and cosines between the controller's M(th) and R(th). On a
+  /// fault the forces hold the pretension.
+  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                           TendonForces<Scalar>& forces) noexcept {
+    const Trig<Scalar> t(x.theta);
+    stepWithTrig(x, ref, t);
+    const AllocationOptions<Scalar>& allocation = derived().options().allocation;
+    if (fault_) {
+      forces.flexor.setConstant(allocation.pretension_N);
+      forces.extensor.setConstant(allocation.pretension_N);
+      allocation_status_ = Status::non_finite;
+    } else {
+      allocation_status_ = allocateTendonForces(tendonMap(model_, t), u_, allocation, forces);
+    }
+    return u_;
+  }
+
+  /// The error signal of the last step (see each controller for its meaning).
+  const JointVector<Scalar>& sigma() const noexcept { return sigma_; }
+  /// The equivalent-control (or feed-forward) torque of the last step [N m].
+  const JointVector<Scalar>& uEqHat() const noexcept { return u_eq_hat_; }
+  /// u_k of the last step [N m].
+  const JointVector<Scalar>& u() const noexcept { return u_; }
+  /// True when the last step faulted (bad input or invalid options).
+  bool fault() const noexcept { return fault_; }
+  /// Number of faulted steps since reset().
+  std::uint32_t faultCount() const noexcept { return fault_count_; }
+  /// Status of the last step: ok, clipped (torque limit), non_finite
+  /// (input rejected) or invalid_argument (options did not validate).
+  Status status() const noexcept { return status_; }
+  /// Status of the last tendon allocation.
+  Status allocationStatus() const noexcept { return allocation_status_; }
+  /// Number of steps taken since reset(): the sample index k of the next
+  /// step (sample times are k dt from this integer, never accumulated).
+  std::uint32_t tick() const noexcept { return tick_; }
+
+ protected:
+  ControllerBase(const Params<Scalar>& model, bool valid) noexcept : model_(model), valid_(valid) {}
+
+  Model<Scalar> model_;
+  bool valid_ = false;
+  JointVector<Scalar> sigma_ = JointVector<Scalar>::Zero();
+  JointVector<Scalar> u_eq_hat_ = JointVector<Scalar>::Zero();
+  JointVector<Scalar> u_ = JointVector<Scalar>::Zero();  // u_{k-1} before a step, u_k after
+
+ private:
+  Derived& derived() noexcept { return static_cast<Derived&>(*this); }
+
+  void fail(Status why) noexcept {
+    fault_ = true;
+    ++fault_count_;
+    status_ = why;
+  }
+
+  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t) noexcept {
+    if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
+    ++tick_;
+    if (!valid_) {
+      u_.setZero();
+      fail(Status::invalid_argument);
+      return;
+    }
+    if (!detail::plausible(derived().options().safety, x, ref)) {
+      fail(Status::non_finite);
+      return;
+    }
+    ControlProposal<Scalar> p;
+    derived().propose(x, ref, t, p);
+    if (!p.u.allFinite()) {
+      fail(Status::non_finite);
+      return;
+    }
+    const JointVector<Scalar> demand = p.u;
+    Status status = detail::clampTorque(derived().options().safety, p.u);
+    derived().accept(demand, p, status);
+    status_ = status;
+    fault_ = false;
+    sigma_ = p.sigma;
+    u_eq_hat_ = p.u_eq_hat;
+    u_ = p.u;
+  }
+
+  std::uint32_t tick_ = 0;
+  std::uint32_t fault_count_ = 0;
+  bool fault_ = false;
+  bool started_ = false;
+  Status status_ = Status::ok;
+  Status allocation_status_ = Status::ok;
+};
+
+}  // namespace fingersmc

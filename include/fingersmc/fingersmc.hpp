@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Umbrella header of the header-only core (fingersmc::core): Eigen only, no
+// heap, no exceptions. It never includes the host-only sim/ or io/ headers,
+// so a firmware build can include it.
+#pragma once
+
+#include "fingersmc/types.hpp"
+#include "fingersmc/status.hpp"
+#include "fingersmc/params.hpp"
+#include "fingersmc/model.hpp"
+#include "fingersmc/trig.hpp"
+#include "fingersmc/kinematics.hpp"
+#include "fingersmc/spd_solve.hpp"
+#include "fingersmc/dynamics.hpp"
+#include "fingersmc/tendons.hpp"
+#include "fingersmc/filter.hpp"
+#include "fingersmc/safety.hpp"
+#include "fingersmc/reference.hpp"
+#include "fingersmc/sliding_mode.hpp"
+#include "fingersmc/model_sliding_mode.hpp"
+#include "fingersmc/computed_torque.hpp"
+#include "fingersmc/pid.hpp"
