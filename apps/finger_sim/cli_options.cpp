@@ -247,15 +247,15 @@ const Key* findKey(const std::string& name) {
 std::map<std::string, RawValue> readConfigFile(const std::string& path) {
   const Source flag{"", 0, "config"};
   std::error_code ec;
-  if (fs::is_directory(path, ec)) fail(flag, inQuotes(path) + " is a directory");
+  if (fs::is_directory(path, ec)) fail(flag, ("'" + path + "'") + " is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(flag, "cannot read " + inQuotes(path) + ": " + std::strerror(errno));
+  if (!in) fail(flag, "cannot read " + ("'" + path + "'") + ": " + std::strerror(errno));
   // A config file is a few hundred bytes; a huge one is a mistake (the
   // wrong file), refused before it is read into memory.
   constexpr std::uintmax_t kMaxBytes = 1u << 20;
   const auto size = fs::file_size(path, ec);
   if (!ec && size > kMaxBytes) {
-    fail(flag, inQuotes(path) + " is " + std::to_string(size) + " bytes; a config file is at most 1 MiB");
+    fail(flag, ("'" + path + "'") + " is " + std::to_string(size) + " bytes; a config file is at most 1 MiB");
   }
   std::stringstream ss;
   ss << in.rdbuf();

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -14,6 +15,16 @@ namespace finger_sweep {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The temporary file to remove if SIGINT or SIGTERM ends the sweep (Ctrl-C
+// on a long run): a fixed buffer, since a handler may only call
+// async-signal-safe functions (unlink, _exit).
+char g_temp_path[4096] = {0};
+
+extern "C" void removeTempAndExit(int sig) {
+  if (g_temp_path[0] != '\0') ::unlink(g_temp_path);
+  ::_exit(128 + sig);
+}
 
 void put(std::string& s, double v) {
   char buf[32];
@@ -98,6 +109,7 @@ AtomicOutputFile::~AtomicOutputFile() {
     std::fclose(file_);
     std::remove(temp_path_.c_str());
   }
+  g_temp_path[0] = '\0';
 }
 
 void AtomicOutputFile::open(const std::string& path) {
@@ -115,6 +127,11 @@ void AtomicOutputFile::open(const std::string& path) {
     const int err = errno;
     throw UsageError("--out: cannot write in '" + folder.string() + "': " + std::strerror(err));
   }
+  if (temp_path_.size() < sizeof g_temp_path) {
+    std::memcpy(g_temp_path, temp_path_.c_str(), temp_path_.size() + 1);
+    std::signal(SIGINT, removeTempAndExit);
+    std::signal(SIGTERM, removeTempAndExit);
+  }
 }
 
 void AtomicOutputFile::commit(const std::string& text) {
@@ -127,7 +144,9 @@ void AtomicOutputFile::commit(const std::string& text) {
     std::remove(temp_path_.c_str());
     throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(err));
   }
-  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+  const bool renamed = std::rename(temp_path_.c_str(), path_.c_str()) == 0;
+  g_temp_path[0] = '\0';  // nothing left to clean up on a signal
+  if (!renamed) {
     const int rerr = errno;
     std::remove(temp_path_.c_str());
     throw std::runtime_error("cannot rename '" + temp_path_ + "' to '" + path_ + "': " + std::strerror(rerr));
