@@ -3,6 +3,11 @@
 # tests/packaging/ against it with find_package(fingersmc). ctest runs after
 # the build, and the fixtures order clean -> install -> downstream (also
 # with -j, and when only the downstream test is selected).
+# It configures a nested project, so nested trees (sanitizer, fuzz) skip it.
+if(NOT FINGERSMC_NESTED_TESTS)
+  return()
+endif()
+
 set(_pkg_dir ${CMAKE_BINARY_DIR}/packaging)
 set(_pkg_prefix ${_pkg_dir}/prefix)
 

@@ -30,26 +30,7 @@ using V3 = JointVector<double>;
 #error "this test needs EIGEN_RUNTIME_NO_MALLOC and assertions (NDEBUG undefined)"
 #endif
 
-namespace {
-std::atomic<long> g_news{0};
-}  // namespace
-
-// GCC sees free() on memory from ::operator new once the replacements are
-// inlined, and warns, although they use malloc/free as a matched pair.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "counting_new.hpp"
 
 TEMPLATE_PRODUCT_TEST_CASE("step() allocates nothing", "",
                            (SlidingModeController, ModelSlidingModeController, ComputedTorqueController,
@@ -67,7 +48,8 @@ TEMPLATE_PRODUCT_TEST_CASE("step() allocates nothing", "",
   ReferenceSample<S> r;
   TendonForces<S> f;
   S sum = S(0);
-  const long before = g_news.load();
+  const int before = heapcheck::news.load();
+  heapcheck::armed = true;
   Eigen::internal::set_is_malloc_allowed(false);
   c.reset(th0);
   for (int k = 0; k < 200; ++k) {
@@ -84,7 +66,8 @@ TEMPLATE_PRODUCT_TEST_CASE("step() allocates nothing", "",
   sum += c.step(x, r, f).sum();
   const bool valid = C::validate(o).ok();
   Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(g_news.load() == before);  // no operator new while the guard was on
+  heapcheck::armed = false;
+  CHECK(heapcheck::news.load() == before);  // no operator new while the guard was on
   CHECK(valid);
   CHECK(std::isfinite(static_cast<double>(sum)));
   CHECK(c.fault());
@@ -92,10 +75,12 @@ TEMPLATE_PRODUCT_TEST_CASE("step() allocates nothing", "",
 
 TEST_CASE("the counting operator new and Eigen's guard do detect an allocation") {
   // The check above cannot pass vacuously: a heap allocation is seen.
-  const long before = g_news.load();
+  const int before = heapcheck::news.load();
+  heapcheck::armed = true;
   auto* p = new std::vector<int>(10);
+  heapcheck::armed = false;
   delete p;
-  CHECK(g_news.load() > before);
+  CHECK(heapcheck::news.load() > before);
   // Eigen counts through the same switch; a dynamic matrix would assert
   // with the guard off, so only the flag's state is checked here.
   Eigen::internal::set_is_malloc_allowed(false);

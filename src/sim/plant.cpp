@@ -116,6 +116,12 @@ struct Plant::Impl {
       throw std::runtime_error("fingersmc::sim::Plant: SUNContext_Create failed");
     y = N_VNew_Serial(n, ctx);
     if (y == nullptr) fail("N_VNew_Serial", -1);
+    // Fused vector operations: a Runge-Kutta stage combination becomes one
+    // loop instead of a chain of N_VLinearSum calls. With six states the
+    // per-call overhead of SUNDIALS' vector kernels, not the arithmetic, is
+    // the plant's cost (docs/performance.md); the integrators' clones of y
+    // inherit the setting.
+    check(N_VEnableFusedOps_Serial(y, SUNTRUE), "N_VEnableFusedOps_Serial");
     N_VConst(0.0, y);
     int flag = 0;
     if (o.integrator == Integrator::cvode) {
