@@ -72,14 +72,16 @@ class ComputedTorqueController : public ControllerBase<ComputedTorqueController<
 
  private:
   // The held output starts at G(theta0): the finger holding itself.
-  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0) noexcept {
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
+             JointVector<Scalar>& u_eq_hat0) noexcept {
     u0 = theta0.allFinite() ? gravityVector(this->model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
     u_eq_hat0 = u0;
   }
 
   void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
                ControlProposal<Scalar>& p) const noexcept {
-    p.sigma = options_.kd_per_s.cwiseProduct(ref.omega - x.omega) + options_.kp_per_s2.cwiseProduct(ref.theta - x.theta);
+    p.sigma = options_.kd_per_s.cwiseProduct(ref.omega - x.omega) +
+              options_.kp_per_s2.cwiseProduct(ref.theta - x.theta);
     const JointMatrix<Scalar> M = massMatrix(this->model_, t);
     p.u_eq_hat = M * ref.alpha + coriolisVector(this->model_, t, x.omega) + gravityVector(this->model_, t);
     p.u = p.u_eq_hat + M * p.sigma;

@@ -116,7 +116,8 @@ class ControllerBase {
     status_ = why;
   }
 
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t) noexcept {
+  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                    const Trig<Scalar>& t) noexcept {
     if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
     ++tick_;
     if (!valid_) {

@@ -59,7 +59,8 @@ JointVector<Scalar> coriolisCentrifugal(const Model<Scalar>& model, const Trig<S
 
 /// Viscous joint friction b_i th_i' on the relative joint rates (spec 2).
 template <class Scalar>
-JointVector<Scalar> viscousFriction(const Model<Scalar>& model, const NonDeduced<JointVector<Scalar>>& omega) noexcept {
+JointVector<Scalar> viscousFriction(const Model<Scalar>& model,
+                                    const NonDeduced<JointVector<Scalar>>& omega) noexcept {
   return model.params().viscous_Nms.cwiseProduct(omega);
 }
 
@@ -122,14 +123,16 @@ struct DynamicsTerms {
 template <class Scalar>
 DynamicsTerms<Scalar> dynamicsTerms(const Model<Scalar>& model, const Trig<Scalar>& t,
                                     const NonDeduced<JointVector<Scalar>>& omega) noexcept {
-  return DynamicsTerms<Scalar>{massMatrix(model, t), coriolisVector(model, t, omega), gravityVector(model, t)};
+  return DynamicsTerms<Scalar>{massMatrix(model, t), coriolisVector(model, t, omega),
+                               gravityVector(model, t)};
 }
 
 /// Forward dynamics th'' = M^-1 (u + tau_d - C - G), paper eq. (1).
 template <class Scalar>
-JointVector<Scalar> forwardDynamics(const Model<Scalar>& model, const NonDeduced<JointVector<Scalar>>& theta,
-                                    const NonDeduced<JointVector<Scalar>>& omega, const NonDeduced<JointVector<Scalar>>& u,
-                                    const NonDeduced<JointVector<Scalar>>& tau_d = JointVector<Scalar>::Zero()) noexcept {
+JointVector<Scalar> forwardDynamics(
+    const Model<Scalar>& model, const NonDeduced<JointVector<Scalar>>& theta,
+    const NonDeduced<JointVector<Scalar>>& omega, const NonDeduced<JointVector<Scalar>>& u,
+    const NonDeduced<JointVector<Scalar>>& tau_d = JointVector<Scalar>::Zero()) noexcept {
   const Trig<Scalar> t(theta);
   const JointVector<Scalar> h = u + tau_d - coriolisVector(model, t, omega) - gravityVector(model, t);
   return solveSpd3(massMatrix(model, t), h);
@@ -137,9 +140,10 @@ JointVector<Scalar> forwardDynamics(const Model<Scalar>& model, const NonDeduced
 
 /// Inverse dynamics u = M th'' + C + G - tau_d, paper eq. (1).
 template <class Scalar>
-JointVector<Scalar> inverseDynamics(const Model<Scalar>& model, const NonDeduced<JointVector<Scalar>>& theta,
-                                    const NonDeduced<JointVector<Scalar>>& omega, const NonDeduced<JointVector<Scalar>>& alpha,
-                                    const NonDeduced<JointVector<Scalar>>& tau_d = JointVector<Scalar>::Zero()) noexcept {
+JointVector<Scalar> inverseDynamics(
+    const Model<Scalar>& model, const NonDeduced<JointVector<Scalar>>& theta,
+    const NonDeduced<JointVector<Scalar>>& omega, const NonDeduced<JointVector<Scalar>>& alpha,
+    const NonDeduced<JointVector<Scalar>>& tau_d = JointVector<Scalar>::Zero()) noexcept {
   const Trig<Scalar> t(theta);
   return massMatrix(model, t) * alpha + coriolisVector(model, t, omega) + gravityVector(model, t) - tau_d;
 }

@@ -17,7 +17,8 @@ struct FingerPoints {
 namespace detail {
 /// Unit vector along link i (0..2) and its normal towards the palm side.
 template <class Scalar>
-inline void linkAxes(const Trig<Scalar>& t, int link, Vector2<Scalar>& along, Vector2<Scalar>& normal) noexcept {
+inline void linkAxes(const Trig<Scalar>& t, int link, Vector2<Scalar>& along,
+                     Vector2<Scalar>& normal) noexcept {
   const Scalar c = link == 0 ? t.c1 : (link == 1 ? t.c12 : t.c123);
   const Scalar s = link == 0 ? t.s1 : (link == 1 ? t.s12 : t.s123);
   along = Vector2<Scalar>(c, s);
@@ -99,7 +100,8 @@ PointJacobian<Scalar> fingertipJacobian(const Model<Scalar>& model, const Trig<S
 }
 
 template <class Scalar>
-PointJacobian<Scalar> centreOfMassJacobian(const Model<Scalar>& model, const Trig<Scalar>& t, int link) noexcept {
+PointJacobian<Scalar> centreOfMassJacobian(const Model<Scalar>& model, const Trig<Scalar>& t,
+                                           int link) noexcept {
   return linkPointJacobian(model, t, link, model.params().com_m(link), Scalar(0));
 }
 

@@ -85,7 +85,8 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
  private:
   // The held output (what a fault at the first step returns) starts at
   // G(theta0) of the model: the finger holding itself against gravity.
-  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0) noexcept {
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
+             JointVector<Scalar>& u_eq_hat0) noexcept {
     u0 = theta0.allFinite() ? gravityVector(this->model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
     u_eq_hat0 = u0;
   }
@@ -96,8 +97,8 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
     const JointVector<Scalar> de = ref.omega - x.omega;
     p.sigma = options_.lambda_per_s.cwiseProduct(e) + de;  // eq. (5)
     const JointMatrix<Scalar> M = massMatrix(this->model_, t);
-    p.u_eq_hat = M * (ref.alpha + options_.lambda_per_s.cwiseProduct(de)) + coriolisVector(this->model_, t, x.omega) +
-                 gravityVector(this->model_, t);  // eq. (12)
+    p.u_eq_hat = M * (ref.alpha + options_.lambda_per_s.cwiseProduct(de)) +
+                 coriolisVector(this->model_, t, x.omega) + gravityVector(this->model_, t);  // eq. (12)
     // Phi sat(sigma / Phi) = clamp(sigma, -Phi, Phi); exact for Phi = inf.
     const JointVector<Scalar> layer = options_.boundary_layer_rad_s;
     const JointVector<Scalar> s_sat = p.sigma.cwiseMin(layer).cwiseMax(-layer);

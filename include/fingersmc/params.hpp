@@ -28,8 +28,7 @@ struct Params {
   JointVector<Scalar> attach_m = JointVector<Scalar>(Scalar(0.0095), Scalar(0.0038), Scalar(0.0027));
   /// t_i: link diameter at the attachment point [m]; the flexor attaches at
   /// +t_i/2 (palm side), the extensor at -t_i/2 (spec 4).
-  JointVector<Scalar> diameter_m =
-      JointVector<Scalar>(Scalar(0.0138), Scalar(0.0113), Scalar(0.0075));
+  JointVector<Scalar> diameter_m = JointVector<Scalar>(Scalar(0.0138), Scalar(0.0113), Scalar(0.0075));
   /// beta_i: angle between tendon and link [rad] (paper: 10 deg each).
   JointVector<Scalar> tendon_angle_rad =
       JointVector<Scalar>::Constant(Scalar(10.0 * 3.14159265358979323846 / 180.0));

@@ -102,10 +102,12 @@ class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
 
  private:
   // A zero integral; the held output starts at the gravity feed-forward.
-  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0) noexcept {
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
+             JointVector<Scalar>& u_eq_hat0) noexcept {
     integral_.setZero();
-    u_eq_hat0 = options_.gravity_feedforward && theta0.allFinite() ? gravityVector(this->model_, Trig<Scalar>(theta0))
-                                                                   : JointVector<Scalar>::Zero();
+    u_eq_hat0 = options_.gravity_feedforward && theta0.allFinite()
+                    ? gravityVector(this->model_, Trig<Scalar>(theta0))
+                    : JointVector<Scalar>::Zero();
     u0 = u_eq_hat0;
   }
 

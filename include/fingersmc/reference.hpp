@@ -18,11 +18,11 @@ template <class Scalar>
 struct PolynomialReference {
   static constexpr int kMaxOrder = 10;
 
-  int order = 0;                  ///< polynomial order, 0..kMaxOrder
-  Scalar t_begin_s = Scalar(0);   ///< first sample time
-  Scalar t_end_s = Scalar(0);     ///< last sample time
-  Scalar t_mid_s = Scalar(0);     ///< (t_begin + t_end) / 2
-  Scalar half_span_s = Scalar(1); ///< (t_end - t_begin) / 2, > 0
+  int order = 0;                   ///< polynomial order, 0..kMaxOrder
+  Scalar t_begin_s = Scalar(0);    ///< first sample time
+  Scalar t_end_s = Scalar(0);      ///< last sample time
+  Scalar t_mid_s = Scalar(0);      ///< (t_begin + t_end) / 2
+  Scalar half_span_s = Scalar(1);  ///< (t_end - t_begin) / 2, > 0
   /// coeffs[joint][power] in the scaled time, [rad]; powers above order are 0.
   std::array<std::array<Scalar, kMaxOrder + 1>, kJoints> coeffs{};
 

@@ -22,17 +22,21 @@ struct SafetyLimits {
   /// (a fast human flexion peaks near 20 rad/s).
   Scalar max_abs_rate_rad_s = Scalar(1000);
   /// |u_i| is clamped to this [N m]; default: no limit.
-  JointVector<Scalar> max_abs_torque_Nm = JointVector<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());
+  JointVector<Scalar> max_abs_torque_Nm =
+      JointVector<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());
 };
 
 template <class Scalar>
 ValidationReport validate(const SafetyLimits<Scalar>& s) noexcept {
   ValidationReport r;
-  if (!(s.max_abs_angle_rad > Scalar(0))) r.add("max_abs_angle_rad", -1, "must be positive", static_cast<double>(s.max_abs_angle_rad));
-  if (!(s.max_abs_rate_rad_s > Scalar(0))) r.add("max_abs_rate_rad_s", -1, "must be positive", static_cast<double>(s.max_abs_rate_rad_s));
+  if (!(s.max_abs_angle_rad > Scalar(0)))
+    r.add("max_abs_angle_rad", -1, "must be positive", static_cast<double>(s.max_abs_angle_rad));
+  if (!(s.max_abs_rate_rad_s > Scalar(0)))
+    r.add("max_abs_rate_rad_s", -1, "must be positive", static_cast<double>(s.max_abs_rate_rad_s));
   for (int i = 0; i < kJoints; ++i) {
     if (!(s.max_abs_torque_Nm(i) > Scalar(0))) {
-      r.add("max_abs_torque_Nm", i, "must be positive (infinity for no limit)", static_cast<double>(s.max_abs_torque_Nm(i)));
+      r.add("max_abs_torque_Nm", i, "must be positive (infinity for no limit)",
+            static_cast<double>(s.max_abs_torque_Nm(i)));
     }
   }
   return r;

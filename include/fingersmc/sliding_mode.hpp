@@ -63,7 +63,8 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
       if (!isfinite(o.gamma_per_s(i)) || !(o.gamma_per_s(i) > Scalar(0)))
         r.add("gamma_per_s", i, "must be positive and finite", static_cast<double>(o.gamma_per_s(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0))) r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
+    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
+      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
     if (!isfinite(o.filter_tau_s) || o.filter_tau_s < Scalar(0))
       r.add("filter_tau_s", -1, "must be finite and not negative", static_cast<double>(o.filter_tau_s));
     r.append(fingersmc::validate(o.model));
@@ -90,7 +91,8 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
  private:
   // u_eq_hat and u_{-1} both start at G(th(0)) of the controller's model,
   // or at zero for a cold start (spec 7).
-  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0) noexcept {
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
+             JointVector<Scalar>& u_eq_hat0) noexcept {
     u0 = options_.filter_start == FilterStart::gravity && theta0.allFinite()
              ? gravityVector(this->model_, Trig<Scalar>(theta0))
              : JointVector<Scalar>::Zero();
@@ -100,7 +102,7 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
   void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
                ControlProposal<Scalar>& p) const noexcept {
     p.sigma = options_.lambda_per_s.cwiseProduct(ref.theta - x.theta) + (ref.omega - x.omega);  // eq. (5)
-    p.u_eq_hat = filterStep(pole_, this->u_eq_hat_, this->u_);                                 // eq. (15), spec 5
+    p.u_eq_hat = filterStep(pole_, this->u_eq_hat_, this->u_);  // eq. (15), spec 5
     p.u = p.u_eq_hat + massMatrix(this->model_, t) * options_.gamma_per_s.cwiseProduct(p.sigma);  // eq. (16)
   }
 

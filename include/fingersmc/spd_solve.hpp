@@ -50,7 +50,8 @@ struct Ldlt3 {
 
 /// x = M^-1 b for a 3x3 SPD matrix M.
 template <class Scalar>
-JointVector<Scalar> solveSpd3(const JointMatrix<Scalar>& M, const NonDeduced<JointVector<Scalar>>& b) noexcept {
+JointVector<Scalar> solveSpd3(const JointMatrix<Scalar>& M,
+                              const NonDeduced<JointVector<Scalar>>& b) noexcept {
   return Ldlt3<Scalar>(M).solve(b);
 }
 

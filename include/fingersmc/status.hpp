@@ -20,11 +20,16 @@ enum class Status : std::uint8_t {
 /// A short, stable name for a status ("ok", "clipped", ...).
 constexpr const char* toString(Status s) noexcept {
   switch (s) {
-    case Status::ok: return "ok";
-    case Status::invalid_argument: return "invalid_argument";
-    case Status::clipped: return "clipped";
-    case Status::singular: return "singular";
-    case Status::non_finite: return "non_finite";
+    case Status::ok:
+      return "ok";
+    case Status::invalid_argument:
+      return "invalid_argument";
+    case Status::clipped:
+      return "clipped";
+    case Status::singular:
+      return "singular";
+    case Status::non_finite:
+      return "non_finite";
   }
   return "unknown";
 }
@@ -65,12 +70,8 @@ class ValidationReport {
   [[nodiscard]] int size() const noexcept { return stored_; }
   /// Number of issues found, stored or not.
   [[nodiscard]] int total() const noexcept { return total_; }
-  const ValidationIssue& operator[](int i) const noexcept {
-    return issues_[static_cast<std::size_t>(i)];
-  }
-  [[nodiscard]] Status status() const noexcept {
-    return ok() ? Status::ok : Status::invalid_argument;
-  }
+  const ValidationIssue& operator[](int i) const noexcept { return issues_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] Status status() const noexcept { return ok() ? Status::ok : Status::invalid_argument; }
 
  private:
   std::array<ValidationIssue, kCapacity> issues_{};

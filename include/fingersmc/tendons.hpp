@@ -33,7 +33,8 @@ namespace detail {
 /// e_k x d_i = dx sin(delta) + dy cos(delta), delta the angle from link k to
 /// link i.
 template <class Scalar>
-inline void tendonColumns(const Model<Scalar>& model, const Trig<Scalar>& t, const NonDeduced<JointVector<Scalar>>& dy,
+inline void tendonColumns(const Model<Scalar>& model, const Trig<Scalar>& t,
+                          const NonDeduced<JointVector<Scalar>>& dy,
                           const NonDeduced<JointVector<Scalar>>& lever, JointMatrix<Scalar>& R) noexcept {
   const auto& L = model.params().length_m;
   const auto& dx = model.tendon().dir_x;
@@ -66,7 +67,8 @@ TendonMap<Scalar> tendonMap(const Model<Scalar>& model, const Trig<Scalar>& t) n
 /// tests and readers; its signs are free (a negative F_i means the extensor
 /// should work instead), and allocateTendonForces() is the pull-only path.
 template <class Scalar>
-JointVector<Scalar> flexorForcesAppendixB(const Params<Scalar>& p, const NonDeduced<JointVector<Scalar>>& theta,
+JointVector<Scalar> flexorForcesAppendixB(const Params<Scalar>& p,
+                                          const NonDeduced<JointVector<Scalar>>& theta,
                                           const NonDeduced<JointVector<Scalar>>& u) noexcept {
   using std::cos;
   using std::sin;
@@ -85,12 +87,14 @@ JointVector<Scalar> flexorForcesAppendixB(const Params<Scalar>& p, const NonDedu
   JointVector<Scalar> F;
   F(0) = (u(0) * (q3 * q2) +
           u(1) * (q3 * (a2 * sin(al2 - th12) + L1 * sin(al2 - th1) - h * t2 * cos(al2 - th12))) +
-          u(2) * (L1 * sin(al2 - th1) * (a3 * sin(al3 - th123) + L2 * sin(al3 - th12) - h * t3 * cos(al3 - th123)) +
+          u(2) * (L1 * sin(al2 - th1) *
+                      (a3 * sin(al3 - th123) + L2 * sin(al3 - th12) - h * t3 * cos(al3 - th123)) +
                   L1 * sin(al3 - th1) * (h * t2 * cos(al2 - th12) - a2 * sin(al2 - th12)))) /
          (q3 * (a1 * sin(al1 - th1) - h * t1 * cos(al1 - th1)) * q2);
   F(1) = (u(1) * (a3 * sin(al3 - th123) - h * t3 * cos(al3 - th123)) +
           u(2) * (h * t3 * cos(al3 - th123) - a3 * sin(al3 - th123) - L2 * sin(al3 - th12))) /
-         ((a2 * sin(al2 - th12) - h * t2 * cos(al2 - th12)) * (a3 * sin(al3 - th123) - h * t3 * cos(al3 - th123)));
+         ((a2 * sin(al2 - th12) - h * t2 * cos(al2 - th12)) *
+          (a3 * sin(al3 - th123) - h * t3 * cos(al3 - th123)));
   F(2) = u(2) / (a3 * sin(al3 - th123) - h * t3 * cos(al3 - th123));
   return F;
 }
@@ -98,7 +102,8 @@ JointVector<Scalar> flexorForcesAppendixB(const Params<Scalar>& p, const NonDedu
 /// Extensor forces F'_1..F'_3 for a torque u, Appendix B exactly as printed
 /// (alpha'_i = theta_1..i + pi + beta_i). Signs free, as for the flexors.
 template <class Scalar>
-JointVector<Scalar> extensorForcesAppendixB(const Params<Scalar>& p, const NonDeduced<JointVector<Scalar>>& theta,
+JointVector<Scalar> extensorForcesAppendixB(const Params<Scalar>& p,
+                                            const NonDeduced<JointVector<Scalar>>& theta,
                                             const NonDeduced<JointVector<Scalar>>& u) noexcept {
   using std::cos;
   using std::sin;
@@ -116,12 +121,14 @@ JointVector<Scalar> extensorForcesAppendixB(const Params<Scalar>& p, const NonDe
   JointVector<Scalar> F;
   F(0) = (u(0) * (q3 * q2) -
           u(1) * (q3 * (a2 * sin(al2 - th12) + L1 * sin(al2 - th1) + h * t2 * cos(al2 - th12))) +
-          u(2) * (L1 * sin(al2 - th1) * (a3 * sin(al3 - th123) + L2 * sin(al3 - th12) + h * t3 * cos(al3 - th123)) -
+          u(2) * (L1 * sin(al2 - th1) *
+                      (a3 * sin(al3 - th123) + L2 * sin(al3 - th12) + h * t3 * cos(al3 - th123)) -
                   L1 * sin(al3 - th1) * (a2 * sin(al2 - th12) + h * t2 * cos(al2 - th12)))) /
          (q3 * q2 * (a1 * sin(al1 - th1) + h * t1 * cos(al1 - th1)));
   F(1) = (u(1) * (a3 * sin(al3 - th123) + h * t3 * cos(al3 - th123)) -
           u(2) * (a3 * sin(al3 - th123) + L2 * sin(al3 - th12) + h * t3 * cos(al3 - th123))) /
-         ((a3 * sin(al3 - th123) + h * t3 * cos(al3 - th123)) * (a2 * sin(al2 - th12) + h * t2 * cos(al2 - th12)));
+         ((a3 * sin(al3 - th123) + h * t3 * cos(al3 - th123)) *
+          (a2 * sin(al2 - th12) + h * t2 * cos(al2 - th12)));
   F(2) = u(2) / (a3 * sin(al3 - th123) + h * t3 * cos(al3 - th123));
   return F;
 }
@@ -134,7 +141,8 @@ struct AllocationOptions {
   Scalar pretension_N = Scalar(0);
   /// Per-tendon upper limits [N]; default: no limit.
   TendonVector<Scalar> max_flexor_N = TendonVector<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());
-  TendonVector<Scalar> max_extensor_N = TendonVector<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());
+  TendonVector<Scalar> max_extensor_N =
+      TendonVector<Scalar>::Constant(std::numeric_limits<Scalar>::infinity());
 };
 
 /// Reports each bad field: negative or non-finite pretension, a NaN or
@@ -195,7 +203,8 @@ inline bool allocationOptionsOk(const AllocationOptions<Scalar>& o) noexcept {
 /// (forces then hold the pretension); invalid_argument when the options do
 /// not validate (forces then hold zero). Constant time, no heap.
 template <class Scalar>
-[[nodiscard]] Status allocateTendonForces(const TendonMap<Scalar>& R, const NonDeduced<JointVector<Scalar>>& u,
+[[nodiscard]] Status allocateTendonForces(const TendonMap<Scalar>& R,
+                                          const NonDeduced<JointVector<Scalar>>& u,
                                           const AllocationOptions<Scalar>& options,
                                           TendonForces<Scalar>& forces) noexcept {
   using std::isfinite;
