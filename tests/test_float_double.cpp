@@ -20,6 +20,7 @@
   template struct fingersmc::Params<S>;                                                                      \
   template class fingersmc::Model<S>;                                                                        \
   template struct fingersmc::Trig<S>;                                                                        \
+  template struct fingersmc::RelativeTrig<S>;                                                                \
   template struct fingersmc::Ldlt3<S>;                                                                       \
   template struct fingersmc::TendonMap<S>;                                                                   \
   template struct fingersmc::AllocationOptions<S>;                                                           \
@@ -45,14 +46,15 @@
                                                                               const Trig<S>&, int);          \
   template fingersmc::PointJacobian<S> fingersmc::extensorAttachmentJacobian<S>(const Model<S>&,             \
                                                                                 const Trig<S>&, int);        \
-  template fingersmc::JointMatrix<S> fingersmc::massMatrix<S>(const Model<S>&, const Trig<S>&);              \
-  template fingersmc::JointVector<S> fingersmc::coriolisCentrifugal<S>(const Model<S>&, const Trig<S>&,      \
-                                                                       const JointVector<S>&);               \
+  template fingersmc::JointMatrix<S> fingersmc::massMatrix<S>(const Model<S>&,                               \
+                                                              const fingersmc::RelativeTrig<S>&);            \
+  template fingersmc::JointVector<S> fingersmc::coriolisCentrifugal<S>(                                      \
+      const Model<S>&, const fingersmc::RelativeTrig<S>&, const JointVector<S>&);                            \
   template fingersmc::JointVector<S> fingersmc::viscousFriction<S>(const Model<S>&, const JointVector<S>&);  \
-  template fingersmc::JointVector<S> fingersmc::coriolisVector<S>(const Model<S>&, const Trig<S>&,           \
-                                                                  const JointVector<S>&);                    \
-  template fingersmc::JointMatrix<S> fingersmc::coriolisMatrix<S>(const Model<S>&, const Trig<S>&,           \
-                                                                  const JointVector<S>&);                    \
+  template fingersmc::JointVector<S> fingersmc::coriolisVector<S>(                                           \
+      const Model<S>&, const fingersmc::RelativeTrig<S>&, const JointVector<S>&);                            \
+  template fingersmc::JointMatrix<S> fingersmc::coriolisMatrix<S>(                                           \
+      const Model<S>&, const fingersmc::RelativeTrig<S>&, const JointVector<S>&);                            \
   template fingersmc::JointVector<S> fingersmc::gravityVector<S>(const Model<S>&, const Trig<S>&);           \
   template fingersmc::DynamicsTerms<S> fingersmc::dynamicsTerms<S>(const Model<S>&, const Trig<S>&,          \
                                                                    const JointVector<S>&);                   \
@@ -65,7 +67,8 @@
   template S fingersmc::kineticEnergy<S>(const Model<S>&, const JointVector<S>&, const JointVector<S>&);     \
   template S fingersmc::potentialEnergy<S>(const Model<S>&, const JointVector<S>&);                          \
   template fingersmc::JointVector<S> fingersmc::solveSpd3<S>(const JointMatrix<S>&, const JointVector<S>&);  \
-  template fingersmc::TendonMap<S> fingersmc::tendonMap<S>(const Model<S>&, const Trig<S>&);                 \
+  template fingersmc::TendonMap<S> fingersmc::tendonMap<S>(const Model<S>&,                                  \
+                                                           const fingersmc::RelativeTrig<S>&);               \
   template fingersmc::JointVector<S> fingersmc::flexorForcesAppendixB<S>(                                    \
       const Params<S>&, const JointVector<S>&, const JointVector<S>&);                                       \
   template fingersmc::JointVector<S> fingersmc::extensorForcesAppendixB<S>(                                  \

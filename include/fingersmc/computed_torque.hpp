@@ -17,6 +17,8 @@ template <class Scalar>
 class ComputedTorqueController : public ControllerBase<ComputedTorqueController<Scalar>, Scalar> {
   using Base = ControllerBase<ComputedTorqueController<Scalar>, Scalar>;
   friend Base;
+  // G(th) needs the absolute link angles.
+  using StepTrig = Trig<Scalar>;
 
  public:
   struct Options {
@@ -78,7 +80,7 @@ class ComputedTorqueController : public ControllerBase<ComputedTorqueController<
     u_eq_hat0 = u0;
   }
 
-  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
+  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const StepTrig& t,
                ControlProposal<Scalar>& p) const noexcept {
     p.sigma = options_.kd_per_s.cwiseProduct(ref.omega - x.omega) +
               options_.kp_per_s2.cwiseProduct(ref.theta - x.theta);

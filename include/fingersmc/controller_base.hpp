@@ -28,8 +28,11 @@ struct ControlProposal {
 ///   - `void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
 ///                 JointVector<Scalar>& u_eq_hat0)`: reset its own state and
 ///     give the held output and u_eq_hat at tick 0;
+///   - `using StepTrig = ...`: Trig<Scalar>, or RelativeTrig<Scalar> when the
+///     controller needs no gravity on the control path (one sin/cos pair
+///     fewer per step);
 ///   - `void propose(const JointState<Scalar>&, const ReferenceSample<Scalar>&,
-///                   const Trig<Scalar>&, ControlProposal<Scalar>&)`: compute
+///                   const StepTrig&, ControlProposal<Scalar>&)`: compute
 ///     u_k without committing any state;
 ///   - `void accept(const JointVector<Scalar>& demand, ControlProposal<Scalar>&,
 ///                  Status& status)`: commit its own state once the limited
@@ -57,7 +60,7 @@ class ControllerBase {
   /// absurd input holds the previous output, leaves the controller's state
   /// untouched and raises fault().
   JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref) noexcept {
-    stepWithTrig(x, ref, Trig<Scalar>(x.theta));
+    stepWithTrig(x, ref, typename Derived::StepTrig(x.theta));
     return u_;
   }
 
@@ -66,7 +69,7 @@ class ControllerBase {
   /// fault the forces hold the pretension.
   JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
                            TendonForces<Scalar>& forces) noexcept {
-    const Trig<Scalar> t(x.theta);
+    const typename Derived::StepTrig t(x.theta);
     stepWithTrig(x, ref, t);
     const AllocationOptions<Scalar>& allocation = derived().options().allocation;
     if (fault_) {
@@ -116,8 +119,9 @@ class ControllerBase {
     status_ = why;
   }
 
+  template <class StepTrig>
   void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                    const Trig<Scalar>& t) noexcept {
+                    const StepTrig& t) noexcept {
     if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
     ++tick_;
     if (!valid_) {

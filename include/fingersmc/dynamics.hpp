@@ -15,7 +15,7 @@ namespace fingersmc {
 /// With h12 = p12 c2, h13 = p13 c23, h23 = p23 c3 it is S^T M_w S, M_w the
 /// inertia in absolute link rates and S the lower triangle of ones.
 template <class Scalar>
-JointMatrix<Scalar> massMatrix(const Model<Scalar>& model, const Trig<Scalar>& t) noexcept {
+JointMatrix<Scalar> massMatrix(const Model<Scalar>& model, const RelativeTrig<Scalar>& t) noexcept {
   const InertialConstants<Scalar>& k = model.inertial();
   const Scalar h12 = k.p12 * t.c2;
   const Scalar h13 = k.p13 * t.c23;
@@ -40,7 +40,7 @@ JointMatrix<Scalar> massMatrix(const Model<Scalar>& model, const Trig<Scalar>& t
 ///   c2 = (A + B) w1^2 - D th3' (w2 + w3)
 ///   c3 = B w1^2 + D w2^2
 template <class Scalar>
-JointVector<Scalar> coriolisCentrifugal(const Model<Scalar>& model, const Trig<Scalar>& t,
+JointVector<Scalar> coriolisCentrifugal(const Model<Scalar>& model, const RelativeTrig<Scalar>& t,
                                         const NonDeduced<JointVector<Scalar>>& omega) noexcept {
   const InertialConstants<Scalar>& k = model.inertial();
   const Scalar A = k.p12 * t.s2;
@@ -66,7 +66,7 @@ JointVector<Scalar> viscousFriction(const Model<Scalar>& model,
 
 /// The paper's C(th, th'): Coriolis, centrifugal and viscous friction.
 template <class Scalar>
-JointVector<Scalar> coriolisVector(const Model<Scalar>& model, const Trig<Scalar>& t,
+JointVector<Scalar> coriolisVector(const Model<Scalar>& model, const RelativeTrig<Scalar>& t,
                                    const NonDeduced<JointVector<Scalar>>& omega) noexcept {
   return coriolisCentrifugal(model, t, omega) + viscousFriction(model, omega);
 }
@@ -75,7 +75,7 @@ JointVector<Scalar> coriolisVector(const Model<Scalar>& model, const Trig<Scalar
 /// N th' = coriolisCentrifugal() and M' - 2N is skew-symmetric (the
 /// passivity property). Not on the hot path: it forms dM/dth explicitly.
 template <class Scalar>
-JointMatrix<Scalar> coriolisMatrix(const Model<Scalar>& model, const Trig<Scalar>& t,
+JointMatrix<Scalar> coriolisMatrix(const Model<Scalar>& model, const RelativeTrig<Scalar>& t,
                                    const NonDeduced<JointVector<Scalar>>& omega) noexcept {
   const InertialConstants<Scalar>& k = model.inertial();
   const Scalar A = k.p12 * t.s2;

@@ -25,6 +25,8 @@ template <class Scalar>
 class ModelSlidingModeController : public ControllerBase<ModelSlidingModeController<Scalar>, Scalar> {
   using Base = ControllerBase<ModelSlidingModeController<Scalar>, Scalar>;
   friend Base;
+  // G(th) needs the absolute link angles.
+  using StepTrig = Trig<Scalar>;
 
  public:
   struct Options {
@@ -91,7 +93,7 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
     u_eq_hat0 = u0;
   }
 
-  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
+  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const StepTrig& t,
                ControlProposal<Scalar>& p) const noexcept {
     const JointVector<Scalar> e = ref.theta - x.theta;
     const JointVector<Scalar> de = ref.omega - x.omega;

@@ -32,6 +32,8 @@ template <class Scalar>
 class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
   using Base = ControllerBase<PidController<Scalar>, Scalar>;
   friend Base;
+  // G(th) needs the absolute link angles.
+  using StepTrig = Trig<Scalar>;
 
  public:
   struct Options {
@@ -111,7 +113,7 @@ class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
     u0 = u_eq_hat0;
   }
 
-  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
+  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const StepTrig& t,
                ControlProposal<Scalar>& p) noexcept {
     const Options& o = options_;
     const JointVector<Scalar> e = ref.theta - x.theta;

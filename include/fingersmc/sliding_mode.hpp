@@ -27,6 +27,8 @@ template <class Scalar>
 class SlidingModeController : public ControllerBase<SlidingModeController<Scalar>, Scalar> {
   using Base = ControllerBase<SlidingModeController<Scalar>, Scalar>;
   friend Base;
+  // M(th) alone on the control path: the relative angles suffice.
+  using StepTrig = RelativeTrig<Scalar>;
 
  public:
   struct Options {
@@ -99,7 +101,7 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
     u_eq_hat0 = u0;
   }
 
-  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const Trig<Scalar>& t,
+  void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const StepTrig& t,
                ControlProposal<Scalar>& p) const noexcept {
     p.sigma = options_.lambda_per_s.cwiseProduct(ref.theta - x.theta) + (ref.omega - x.omega);  // eq. (5)
     p.u_eq_hat = filterStep(pole_, this->u_eq_hat_, this->u_);  // eq. (15), spec 5

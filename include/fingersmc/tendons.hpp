@@ -33,7 +33,7 @@ namespace detail {
 /// e_k x d_i = dx sin(delta) + dy cos(delta), delta the angle from link k to
 /// link i.
 template <class Scalar>
-inline void tendonColumns(const Model<Scalar>& model, const Trig<Scalar>& t,
+inline void tendonColumns(const Model<Scalar>& model, const RelativeTrig<Scalar>& t,
                           const NonDeduced<JointVector<Scalar>>& dy,
                           const NonDeduced<JointVector<Scalar>>& lever, JointMatrix<Scalar>& R) noexcept {
   const auto& L = model.params().length_m;
@@ -52,7 +52,7 @@ inline void tendonColumns(const Model<Scalar>& model, const Trig<Scalar>& t,
 /// the sines and cosines of th2, th3 and th2 + th3 only, which the mass
 /// matrix shares.
 template <class Scalar>
-TendonMap<Scalar> tendonMap(const Model<Scalar>& model, const Trig<Scalar>& t) noexcept {
+TendonMap<Scalar> tendonMap(const Model<Scalar>& model, const RelativeTrig<Scalar>& t) noexcept {
   const TendonConstants<Scalar>& k = model.tendon();
   TendonMap<Scalar> R;
   detail::tendonColumns(model, t, k.flexor_dir_y, k.lever, R.flexor);

@@ -102,27 +102,50 @@ inline void sinCos(Scalar x, Scalar& s, Scalar& c) noexcept {
 }
 }  // namespace detail
 
-/// Sines and cosines of a configuration theta (spec 1). Three sin/cos pairs
-/// are evaluated; the sums theta_12, theta_123 (absolute link angles) and
-/// theta_23 (link 3 relative to link 1) come from the addition theorems,
-/// which cost a few multiplications instead of three more sin/cos pairs.
+/// Sines and cosines of the relative angles theta_2, theta_3 and
+/// theta_2 + theta_3 only. The mass matrix, the Coriolis terms and the
+/// tendon map depend on the shape of the finger, not on its orientation
+/// (docs/model.md), so they need two sin/cos pairs, not three: the
+/// paper's controller (M(th) alone) and the tendon allocation build this.
 template <class Scalar>
-struct Trig {
-  Scalar s1, c1, s2, c2, s3, c3;  ///< sin/cos of the joint angles theta_i
-  Scalar s12, c12;                ///< sin/cos(theta_1 + theta_2)
-  Scalar s23, c23;                ///< sin/cos(theta_2 + theta_3)
-  Scalar s123, c123;              ///< sin/cos(theta_1 + theta_2 + theta_3)
+struct RelativeTrig {
+  Scalar s2, c2, s3, c3;  ///< sin/cos of theta_2, theta_3
+  Scalar s23, c23;        ///< sin/cos(theta_2 + theta_3), by the addition theorem
+
+  explicit RelativeTrig(const JointVector<Scalar>& theta) noexcept {
+    detail::sinCos(theta(1), s2, c2);
+    detail::sinCos(theta(2), s3, c3);
+    sums();
+  }
+
+ protected:
+  RelativeTrig() noexcept = default;
+  void sums() noexcept {
+    s23 = s2 * c3 + c2 * s3;
+    c23 = c2 * c3 - s2 * s3;
+  }
+};
+
+/// Sines and cosines of a whole configuration theta (spec 1): the relative
+/// ones and those of the absolute link angles, for gravity and kinematics.
+/// Three sin/cos pairs are evaluated; theta_12, theta_123 and theta_23 come
+/// from the addition theorems, which cost a few multiplications instead of
+/// three more sin/cos pairs. A Trig binds wherever a RelativeTrig is asked.
+template <class Scalar>
+struct Trig : RelativeTrig<Scalar> {
+  Scalar s1, c1;      ///< sin/cos of theta_1, the proximal link's absolute angle
+  Scalar s12, c12;    ///< sin/cos(theta_1 + theta_2)
+  Scalar s123, c123;  ///< sin/cos(theta_1 + theta_2 + theta_3)
 
   explicit Trig(const JointVector<Scalar>& theta) noexcept {
     detail::sinCos(theta(0), s1, c1);
-    detail::sinCos(theta(1), s2, c2);
-    detail::sinCos(theta(2), s3, c3);
-    s12 = s1 * c2 + c1 * s2;
-    c12 = c1 * c2 - s1 * s2;
-    s23 = s2 * c3 + c2 * s3;
-    c23 = c2 * c3 - s2 * s3;
-    s123 = s12 * c3 + c12 * s3;
-    c123 = c12 * c3 - s12 * s3;
+    detail::sinCos(theta(1), this->s2, this->c2);
+    detail::sinCos(theta(2), this->s3, this->c3);
+    this->sums();
+    s12 = s1 * this->c2 + c1 * this->s2;
+    c12 = c1 * this->c2 - s1 * this->s2;
+    s123 = s12 * this->c3 + c12 * this->s3;
+    c123 = c12 * this->c3 - s12 * this->s3;
   }
 };
 
