@@ -41,8 +41,9 @@ if(FINGERSMC_FUZZ)
   set(_fingersmc_cli_options ${PROJECT_SOURCE_DIR}/apps/finger_sim/cli_options.cpp)
   if(EXISTS ${_fingersmc_cli_options})
     find_package(CLI11 2.1 REQUIRED CONFIG)
-    fingersmc_add_fuzzer(fuzz_config_file ${FINGERSMC_RELIABILITY_DIR}/fuzz_config_file.cpp ${_fingersmc_cli_options})
-    target_include_directories(fuzz_config_file PRIVATE ${PROJECT_SOURCE_DIR}/apps/finger_sim)
+    fingersmc_add_fuzzer(fuzz_config_file ${FINGERSMC_RELIABILITY_DIR}/fuzz_config_file.cpp ${_fingersmc_cli_options}
+      ${PROJECT_SOURCE_DIR}/apps/common/cli_text.cpp)
+    target_include_directories(fuzz_config_file PRIVATE ${PROJECT_SOURCE_DIR}/apps/finger_sim ${PROJECT_SOURCE_DIR}/apps/common)
     target_link_libraries(fuzz_config_file PRIVATE CLI11::CLI11)
     target_compile_definitions(fuzz_config_file PRIVATE
       FINGERSMC_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data" FINGERSMC_VERSION="${PROJECT_VERSION}")

@@ -11,7 +11,7 @@ add_executable(finger_sim
   cli_options.cpp
   summary.cpp
   trace_writer.cpp)
-target_link_libraries(finger_sim PRIVATE fingersmc::sim fingersmc::io CLI11::CLI11 fingersmc_warnings)
+target_link_libraries(finger_sim PRIVATE fingersmc::sim fingersmc::io CLI11::CLI11 fingersmc_warnings fingersmc_cli_text)
 target_compile_definitions(finger_sim PRIVATE
   FINGERSMC_VERSION="${PROJECT_VERSION}"
   # Default reference when run from the build tree; an installed

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "cli_options.hpp"
 
+#include "cli_text.hpp"
+
 #include "fingersmc/sim/plant.hpp"
 
 #include <CLI/CLI.hpp>
@@ -23,6 +25,7 @@ namespace finger_sim {
 namespace {
 
 namespace fs = std::filesystem;
+namespace cli = fingersmc::cli;
 
 /// One key of the command line and the config file (same names, without
 /// the leading "--" in the file).
@@ -101,64 +104,31 @@ struct RawValue {
   throw UsageError(s.where() + ": " + problem);
 }
 
-std::string inQuotes(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else {
-      out += c;
-    }
-    if (out.size() > 60) {
-      out += "...";
-      break;
-    }
-  }
-  return out + "'";
-}
-
-std::string trim(const std::string& s) {
-  const char* ws = " \t\r";
-  const auto b = s.find_first_not_of(ws);
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(ws);
-  return s.substr(b, e - b + 1);
-}
-
-std::string formatNumber(double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
 /// A finite double, all of the text, nothing else (std::from_chars, so
 /// "0x10", "1e", "1.5s" and "" are all refused).
 double parseNumber(const std::string& text, const Source& s) {
-  std::string t = trim(text);
+  std::string t = cli::trimmed(text);
   if (t.empty()) fail(s, "expected a number (got an empty value)");
   const char* b = t.data();
   if (*b == '+') ++b;
   double v = 0.0;
   const auto r = std::from_chars(b, t.data() + t.size(), v);
-  if (r.ec == std::errc::result_out_of_range) fail(s, "number out of range (got " + inQuotes(t) + ")");
+  if (r.ec == std::errc::result_out_of_range) fail(s, "number out of range (got " + cli::quoted(t) + ")");
   if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-    fail(s, "expected a number (got " + inQuotes(t) + ")");
-  if (!std::isfinite(v)) fail(s, "must be a finite number (got " + inQuotes(t) + ")");
+    fail(s, "expected a number (got " + cli::quoted(t) + ")");
+  if (!std::isfinite(v)) fail(s, "must be a finite number (got " + cli::quoted(t) + ")");
   return v;
 }
 
 double parsePositive(const RawValue& r) {
   const double v = parseNumber(r.text, r.source);
-  if (!(v > 0.0)) fail(r.source, "must be positive (got " + trim(r.text) + ")");
+  if (!(v > 0.0)) fail(r.source, "must be positive (got " + cli::trimmed(r.text) + ")");
   return v;
 }
 
 double parseNonNegative(const RawValue& r) {
   const double v = parseNumber(r.text, r.source);
-  if (v < 0.0) fail(r.source, "must not be negative (got " + trim(r.text) + ")");
+  if (v < 0.0) fail(r.source, "must not be negative (got " + cli::trimmed(r.text) + ")");
   return v + 0.0;  // -0 becomes +0
 }
 
@@ -184,14 +154,14 @@ std::vector<double> parseList(const RawValue& r, std::size_t n_a, std::size_t n_
     std::string want = std::to_string(n_a);
     if (n_b != n_a) want += " or " + std::to_string(n_b);
     fail(r.source, "expected " + want + " comma-separated numbers (got " + std::to_string(parts.size()) +
-                       " in " + inQuotes(r.text) + ")");
+                       " in " + cli::quoted(r.text) + ")");
   }
   std::vector<double> v;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     Source s = r.source;
     const double x = parseNumber(parts[i], s);
     if (positive && !(x > 0.0)) {
-      fail(s, "value " + std::to_string(i + 1) + " must be positive (got " + trim(parts[i]) + ")");
+      fail(s, "value " + std::to_string(i + 1) + " must be positive (got " + cli::trimmed(parts[i]) + ")");
     }
     v.push_back(x + 0.0);
   }
@@ -206,29 +176,29 @@ fingersmc::JointVector<double> parseJointList(const RawValue& r) {
 
 template <class Enum, std::size_t N>
 Enum parseChoice(const RawValue& r, const std::pair<const char*, Enum> (&choices)[N]) {
-  const std::string t = trim(r.text);
+  const std::string t = cli::trimmed(r.text);
   std::string names;
   for (const auto& c : choices) {
     if (t == c.first) return c.second;
     names += names.empty() ? "" : ", ";
     names += c.first;
   }
-  fail(r.source, "expected one of " + names + " (got " + inQuotes(t) + ")");
+  fail(r.source, "expected one of " + names + " (got " + cli::quoted(t) + ")");
 }
 
 bool parseBool(const RawValue& r) {
-  const std::string t = trim(r.text);
+  const std::string t = cli::trimmed(r.text);
   if (t == "true" || t == "1") return true;
   if (t == "false" || t == "0") return false;
-  fail(r.source, "expected true or false (got " + inQuotes(t) + ")");
+  fail(r.source, "expected true or false (got " + cli::quoted(t) + ")");
 }
 
 int parseFitOrder(const RawValue& r) {
-  const std::string t = trim(r.text);
+  const std::string t = cli::trimmed(r.text);
   int v = 0;
   const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || res.ec != std::errc() || res.ptr != t.data() + t.size()) {
-    fail(r.source, "expected a whole number (got " + inQuotes(t) + ")");
+    fail(r.source, "expected a whole number (got " + cli::quoted(t) + ")");
   }
   if (v < 0 || v > kFitMaxOrder) {
     fail(r.source, "must be between 0 and " + std::to_string(kFitMaxOrder) + " (got " + t + ")");
@@ -275,13 +245,13 @@ std::map<std::string, RawValue> readConfigFile(const std::string& path) {
     };
     if (line.find('\0') != std::string::npos)
       throw locate("binary data (a NUL byte); expected 'key = value'");
-    std::string t = trim(line);
+    std::string t = cli::trimmed(line);
     if (t.empty() || t[0] == '#') continue;
     if (t[0] == '[') throw locate("sections are not supported; put every key at the top level");
     const auto eq = t.find('=');
-    if (eq == std::string::npos) throw locate("expected 'key = value' (got " + inQuotes(t) + ")");
-    std::string key = trim(t.substr(0, eq));
-    std::string value = trim(t.substr(eq + 1));
+    if (eq == std::string::npos) throw locate("expected 'key = value' (got " + cli::quoted(t) + ")");
+    std::string key = cli::trimmed(t.substr(0, eq));
+    std::string value = cli::trimmed(t.substr(eq + 1));
     for (char& c : key) {
       if (c == '_') c = '-';  // TOML habit: fault_mu means fault-mu
     }
@@ -295,12 +265,12 @@ std::map<std::string, RawValue> readConfigFile(const std::string& path) {
     if (!value.empty() && value[0] == '"') {
       const auto close = value.find('"', 1);
       if (close == std::string::npos) fail(here, "missing closing '\"'");
-      const std::string rest = trim(value.substr(close + 1));
+      const std::string rest = cli::trimmed(value.substr(close + 1));
       if (!rest.empty() && rest[0] != '#') fail(here, "unexpected text after the closing '\"'");
       value = value.substr(1, close - 1);
     } else {
       const auto hash = value.find('#');
-      if (hash != std::string::npos) value = trim(value.substr(0, hash));
+      if (hash != std::string::npos) value = cli::trimmed(value.substr(0, hash));
       if (!value.empty() && value[0] == '[') {
         if (value.back() != ']') fail(here, "missing closing ']'");
         value = value.substr(1, value.size() - 2);
@@ -416,8 +386,10 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
     CLI::Option* o = nullptr;
     std::string help = k.help;
     // The tolerances' defaults are the simulator's own (PlantOptions).
-    if (flag == "--rtol") help += formatNumber(fingersmc::sim::PlantOptions{}.rtol) + " (sim::PlantOptions)";
-    if (flag == "--atol") help += formatNumber(fingersmc::sim::PlantOptions{}.atol) + " (sim::PlantOptions)";
+    if (flag == "--rtol")
+      help += cli::shortestNumber(fingersmc::sim::PlantOptions{}.rtol) + " (sim::PlantOptions)";
+    if (flag == "--atol")
+      help += cli::shortestNumber(fingersmc::sim::PlantOptions{}.atol) + " (sim::PlantOptions)";
     if (k.type_name[0] == '\0') {
       // Const: CLI11's add_flag(name, T&) takes a non-const string as the
       // variable to store the flag's value in, not as its description.
@@ -517,12 +489,12 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   };
 
   if (const RawValue* r = get("reference")) {
-    if (trim(r->text).empty()) fail(r->source, "expected a file name (got an empty value)");
+    if (cli::trimmed(r->text).empty()) fail(r->source, "expected a file name (got an empty value)");
     out.reference_path = r->text;
     out.reference_given = true;
   }
   if (const RawValue* r = get("out")) {
-    if (trim(r->text).empty()) fail(r->source, "expected a file name (got an empty value)");
+    if (cli::trimmed(r->text).empty()) fail(r->source, "expected a file name (got an empty value)");
     out.out_path = r->text;
   }
   if (const RawValue* r = get("duration")) out.duration_s = parsePositive(*r);
@@ -595,15 +567,16 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   const Source dt_src =
       dt_raw ? dt_raw->source : (get("duration") ? get("duration")->source : Source{"", 0, "dt"});
   if (out.dt_s > out.duration_s) {
-    fail(dt_src,
-         formatNumber(out.dt_s) + " s is longer than the duration " + formatNumber(out.duration_s) + " s");
+    fail(dt_src, cli::shortestNumber(out.dt_s) + " s is longer than the duration " +
+                     cli::shortestNumber(out.duration_s) + " s");
   }
   const double ratio = out.duration_s / out.dt_s;
   if (!(ratio <= static_cast<double>(kMaxSamples))) {
     // About 600 bytes per trace row and 40 us of CVODE per sample.
     std::ostringstream msg;
     msg.precision(3);
-    msg << formatNumber(out.duration_s) << " s at a step of " << formatNumber(out.dt_s) << " s is ";
+    msg << cli::shortestNumber(out.duration_s) << " s at a step of " << cli::shortestNumber(out.dt_s)
+        << " s is ";
     // The factors are below 1, so only an infinite ratio (a denormal dt)
     // overflows; it is then bounded by the largest double.
     const bool finite = std::isfinite(ratio);

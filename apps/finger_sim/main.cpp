@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli_options.hpp"
+#include "cli_text.hpp"
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/scenario.hpp"
@@ -183,51 +184,8 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-/// Length of the valid UTF-8 sequence at s[i], or 0 when it is not one.
-std::size_t utf8Length(const std::string& s, std::size_t i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  std::size_t n = 0;
-  if (b >= 0xC2 && b <= 0xDF)
-    n = 2;
-  else if (b >= 0xE0 && b <= 0xEF)
-    n = 3;
-  else if (b >= 0xF0 && b <= 0xF4)
-    n = 4;
-  else
-    return 0;
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
-  }
-  return n;
-}
-
-/// The message as one printable line: control characters and bytes that
-/// are not UTF-8 (a binary file quoted by a reader) become \xNN, and a
-/// line longer than 300 bytes in all is cut, since the location comes first.
-std::string printableLine(const std::string& what) {
-  constexpr std::size_t kMaxBytes = 280;  // + "finger_sim: " + "..." stays under 300
-  std::string out;
-  for (std::size_t i = 0; i < what.size() && out.size() < kMaxBytes;) {
-    const auto b = static_cast<unsigned char>(what[i]);
-    if (b >= 0x20 && b < 0x7F) {
-      out += what[i++];
-    } else if (const std::size_t n = b >= 0x80 ? utf8Length(what, i) : 0) {
-      out.append(what, i, n);
-      i += n;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", b);
-      out += hex;
-      ++i;
-    }
-  }
-  if (out.size() >= kMaxBytes) out += "...";
-  return out;
-}
-
 int fail(int status, const std::string& what) {
-  std::fprintf(stderr, "finger_sim: %s\n", printableLine(what).c_str());
+  std::fprintf(stderr, "finger_sim: %s\n", fingersmc::cli::printableLine(what).c_str());
   return status;
 }
 

@@ -12,7 +12,7 @@ add_executable(finger_sweep
   sweep_options.cpp
   sweep_runner.cpp
   sweep_csv.cpp)
-target_link_libraries(finger_sweep PRIVATE fingersmc::sim fingersmc::io CLI11::CLI11 Threads::Threads fingersmc_warnings)
+target_link_libraries(finger_sweep PRIVATE fingersmc::sim fingersmc::io CLI11::CLI11 Threads::Threads fingersmc_warnings fingersmc_cli_text)
 target_compile_definitions(finger_sweep PRIVATE
   FINGERSMC_VERSION="${PROJECT_VERSION}"
   # Default reference when run from the build tree; an installed

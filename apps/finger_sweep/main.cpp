@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_text.hpp"
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
@@ -130,43 +131,8 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-/// Length of the valid UTF-8 sequence at s[i], 0 when there is none.
-std::size_t utf8Length(const std::string& s, std::size_t i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  const std::size_t n = b >= 0xF0 && b <= 0xF4 ? 4 : b >= 0xE0 ? 3 : b >= 0xC2 && b < 0xE0 ? 2 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
-  }
-  return n;
-}
-
-/// The error as one printable line (issue 5): control characters and bytes
-/// that are not UTF-8 (a binary file quoted by a reader) become \xNN, and a
-/// message longer than about 300 bytes is cut (the location comes first).
-std::string printableLine(const std::string& what) {
-  constexpr std::size_t kMaxBytes = 280;
-  std::string out;
-  for (std::size_t i = 0; i < what.size() && out.size() < kMaxBytes;) {
-    const auto b = static_cast<unsigned char>(what[i]);
-    if (b >= 0x20 && b < 0x7F) {
-      out += what[i++];
-    } else if (const std::size_t n = b >= 0x80 ? utf8Length(what, i) : 0) {
-      out.append(what, i, n);
-      i += n;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", b);
-      out += hex;
-      ++i;
-    }
-  }
-  if (out.size() >= kMaxBytes) out += "...";
-  return out;
-}
-
 int fail(int status, const char* what) {
-  std::fprintf(stderr, "finger_sweep: %s\n", printableLine(what).c_str());
+  std::fprintf(stderr, "finger_sweep: %s\n", fingersmc::cli::printableLine(what).c_str());
   return status;
 }
 

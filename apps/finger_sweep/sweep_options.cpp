@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sweep_options.hpp"
 
+#include "cli_text.hpp"
+
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
@@ -20,6 +22,7 @@ namespace finger_sweep {
 namespace {
 
 namespace fs = std::filesystem;
+namespace cli = fingersmc::cli;
 namespace sim = fingersmc::sim;
 
 struct Key {
@@ -109,66 +112,33 @@ EXIT STATUS
   throw UsageError("--" + flag + ": " + problem);
 }
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else {
-      out += c;
-    }
-    if (out.size() > 60) {
-      out += "...";
-      break;
-    }
-  }
-  return out + "'";
-}
-
-std::string trimmed(const std::string& s) {
-  const char* ws = " \t";
-  const auto b = s.find_first_not_of(ws);
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(ws);
-  return s.substr(b, e - b + 1);
-}
-
-std::string shortest(double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
 /// A finite double, all of the text (std::from_chars: no "0x", no units).
 double parseNumber(const std::string& flag, const std::string& text) {
-  const std::string t = trimmed(text);
+  const std::string t = cli::trimmed(text);
   if (t.empty()) fail(flag, "expected a number (got an empty value)");
   const char* b = t.data();
   if (*b == '+') ++b;
   double v = 0.0;
   const auto r = std::from_chars(b, t.data() + t.size(), v);
-  if (r.ec == std::errc::result_out_of_range) fail(flag, "number out of range (got " + quoted(t) + ")");
+  if (r.ec == std::errc::result_out_of_range) fail(flag, "number out of range (got " + cli::quoted(t) + ")");
   if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-    fail(flag, "expected a number (got " + quoted(t) + ")");
-  if (!std::isfinite(v)) fail(flag, "must be a finite number (got " + quoted(t) + ")");
+    fail(flag, "expected a number (got " + cli::quoted(t) + ")");
+  if (!std::isfinite(v)) fail(flag, "must be a finite number (got " + cli::quoted(t) + ")");
   return v + 0.0;  // -0 becomes +0
 }
 
 /// A whole number in [lo, hi].
 template <class Int>
 Int parseWhole(const std::string& flag, const std::string& text, Int lo, Int hi) {
-  const std::string t = trimmed(text);
+  const std::string t = cli::trimmed(text);
   Int v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec == std::errc::invalid_argument || r.ptr != t.data() + t.size()) {
-    fail(flag, "expected a whole number (got " + quoted(t) + ")");
+    fail(flag, "expected a whole number (got " + cli::quoted(t) + ")");
   }
   if (r.ec == std::errc::result_out_of_range || v < lo || v > hi) {
-    fail(flag,
-         "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + quoted(t) + ")");
+    fail(flag, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
+                   cli::quoted(t) + ")");
   }
   return v;
 }
@@ -191,9 +161,10 @@ std::vector<std::string> splitCommas(const std::string& text) {
 enum class Domain { non_negative, positive };
 
 void checkDomain(const std::string& flag, double v, Domain d, const std::string& what) {
-  if (d == Domain::positive && !(v > 0.0)) fail(flag, what + "must be positive (got " + shortest(v) + ")");
+  if (d == Domain::positive && !(v > 0.0))
+    fail(flag, what + "must be positive (got " + cli::shortestNumber(v) + ")");
   if (d == Domain::non_negative && v < 0.0)
-    fail(flag, what + "must not be negative (got " + shortest(v) + ")");
+    fail(flag, what + "must not be negative (got " + cli::shortestNumber(v) + ")");
 }
 
 /// "V" (a fixed value) or "MIN,MAX" (uniform), each in the domain.
@@ -201,28 +172,29 @@ Range parseRange(const std::string& flag, const std::string& text, Domain d) {
   const auto parts = splitCommas(text);
   if (parts.size() != 1 && parts.size() != 2) {
     fail(flag, "expected a value or MIN,MAX (got " + std::to_string(parts.size()) + " values in " +
-                   quoted(text) + ")");
+                   cli::quoted(text) + ")");
   }
   Range r;
   r.min = parseNumber(flag, parts[0]);
   r.max = parts.size() == 2 ? parseNumber(flag, parts[1]) : r.min;
   checkDomain(flag, r.min, d, parts.size() == 2 ? "MIN " : "");
   checkDomain(flag, r.max, d, "MAX ");
-  if (r.min > r.max) fail(flag, "MIN " + shortest(r.min) + " is above MAX " + shortest(r.max));
+  if (r.min > r.max)
+    fail(flag, "MIN " + cli::shortestNumber(r.min) + " is above MAX " + cli::shortestNumber(r.max));
   return r;
 }
 
 template <class Enum, std::size_t N>
 Enum parseChoice(const std::string& flag, const std::string& text,
                  const std::pair<const char*, Enum> (&choices)[N]) {
-  const std::string t = trimmed(text);
+  const std::string t = cli::trimmed(text);
   std::string names;
   for (const auto& c : choices) {
     if (t == c.first) return c.second;
     names += names.empty() ? "" : ", ";
     names += c.first;
   }
-  fail(flag, "expected one of " + names + " (got " + quoted(t) + ")");
+  fail(flag, "expected one of " + names + " (got " + cli::quoted(t) + ")");
 }
 
 fs::path executableDir() {
@@ -314,11 +286,11 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   out.threads = hw == 0 ? 1 : static_cast<int>(std::min(hw, 1024u));
   if (const auto* v = get("threads")) out.threads = parseWhole<int>("threads", *v, 1, 1024);
   if (const auto* v = get("out")) {
-    if (trimmed(*v).empty()) fail("out", "expected a file name (got an empty value)");
+    if (cli::trimmed(*v).empty()) fail("out", "expected a file name (got an empty value)");
     out.out_path = *v;
   }
   if (const auto* v = get("reference")) {
-    if (trimmed(*v).empty()) fail("reference", "expected a file name (got an empty value)");
+    if (cli::trimmed(*v).empty()) fail("reference", "expected a file name (got an empty value)");
     out.reference_path = *v;
   }
   if (const auto* v = get("duration")) {
@@ -354,7 +326,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   if (const auto* v = get("model-error")) {
     r.model_error_fraction = parseNumber("model-error", *v);
     if (r.model_error_fraction < 0.0 || !(r.model_error_fraction < 1.0)) {
-      fail("model-error", "must be at least 0 and below 1 (got " + shortest(r.model_error_fraction) + ")");
+      fail("model-error",
+           "must be at least 0 and below 1 (got " + cli::shortestNumber(r.model_error_fraction) + ")");
     }
   }
   if (given("no-fault")) {
@@ -374,7 +347,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   if (const auto* v = get("delay-probability")) {
     r.delay_probability = parseNumber("delay-probability", *v);
     if (r.delay_probability < 0.0 || r.delay_probability > 1.0) {
-      fail("delay-probability", "must be between 0 and 1 (got " + shortest(r.delay_probability) + ")");
+      fail("delay-probability",
+           "must be between 0 and 1 (got " + cli::shortestNumber(r.delay_probability) + ")");
     }
   }
   if (const auto* v = get("force-limit")) {
@@ -385,7 +359,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     const auto parts = splitCommas(*v);
     if (parts.size() != 3) {
       fail("bounds", "expected 3 comma-separated numbers (got " + std::to_string(parts.size()) + " in " +
-                         quoted(*v) + ")");
+                         cli::quoted(*v) + ")");
     }
     for (int i = 0; i < 3; ++i) {
       out.bounds_deg(i) = parseNumber("bounds", parts[static_cast<std::size_t>(i)]);
@@ -398,14 +372,16 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   // estimate). The ratio is checked in double first: a tiny dt overflows.
   const std::string len_flag = given("dt") ? "dt" : (given("duration") ? "duration" : "dt");
   if (out.dt_s > out.duration_s) {
-    fail(len_flag, shortest(out.dt_s) + " s is longer than the duration " + shortest(out.duration_s) + " s");
+    fail(len_flag, cli::shortestNumber(out.dt_s) + " s is longer than the duration " +
+                       cli::shortestNumber(out.duration_s) + " s");
   }
   const double per_run = std::ceil(out.duration_s / out.dt_s - 1e-9);
   if (!(per_run <= static_cast<double>(kMaxSamplesPerRun))) {
     std::ostringstream m;
     m.precision(3);
-    m << "--duration " << shortest(out.duration_s) << " s at --dt " << shortest(out.dt_s) << " s is "
-      << per_run << " samples per run; the limit is " << kMaxSamplesPerRun << " samples";
+    m << "--duration " << cli::shortestNumber(out.duration_s) << " s at --dt "
+      << cli::shortestNumber(out.dt_s) << " s is " << per_run << " samples per run; the limit is "
+      << kMaxSamplesPerRun << " samples";
     fail(len_flag, m.str());
   }
   const double cost = out.integrator == sim::Integrator::erk ? kSampleCostErk_s : kSampleCostCvode_s;
