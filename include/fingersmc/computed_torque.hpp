@@ -51,11 +51,7 @@ class ComputedTorqueController : public ControllerBase<ComputedTorqueController<
       if (!isfinite(o.kd_per_s(i)) || !(o.kd_per_s(i) > Scalar(0)))
         r.add("kd_per_s", i, "must be positive and finite", static_cast<double>(o.kd_per_s(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
-      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
-    r.append(fingersmc::validate(o.model));
-    r.append(fingersmc::validate(o.safety));
-    r.append(fingersmc::validate(o.allocation));
+    Base::validateCommon(o, r);
     return r;
   }
 

@@ -104,6 +104,19 @@ class ControllerBase {
  protected:
   ControllerBase(const Params<Scalar>& model, bool valid) noexcept : model_(model), valid_(valid) {}
 
+  /// The checks every controller's validate() ends with: the sampling time
+  /// and the nested model, safety and allocation options (their fields
+  /// reported with their own names).
+  template <class Options>
+  static void validateCommon(const Options& o, ValidationReport& r) noexcept {
+    using std::isfinite;
+    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
+      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
+    r.append(fingersmc::validate(o.model));
+    r.append(fingersmc::validate(o.safety));
+    r.append(fingersmc::validate(o.allocation));
+  }
+
   Model<Scalar> model_;
   bool valid_ = false;
   JointVector<Scalar> sigma_ = JointVector<Scalar>::Zero();

@@ -66,11 +66,7 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
         r.add("boundary_layer_rad_s", i, "must be positive (infinity for none)",
               static_cast<double>(o.boundary_layer_rad_s(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
-      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
-    r.append(fingersmc::validate(o.model));
-    r.append(fingersmc::validate(o.safety));
-    r.append(fingersmc::validate(o.allocation));
+    Base::validateCommon(o, r);
     return r;
   }
 

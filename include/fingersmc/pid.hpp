@@ -79,11 +79,7 @@ class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
         r.add("integral_limit_Nm", i, "must not be negative (infinity for none)",
               static_cast<double>(o.integral_limit_Nm(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
-      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
-    r.append(fingersmc::validate(o.model));
-    r.append(fingersmc::validate(o.safety));
-    r.append(fingersmc::validate(o.allocation));
+    Base::validateCommon(o, r);
     return r;
   }
 

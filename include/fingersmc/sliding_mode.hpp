@@ -65,13 +65,9 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
       if (!isfinite(o.gamma_per_s(i)) || !(o.gamma_per_s(i) > Scalar(0)))
         r.add("gamma_per_s", i, "must be positive and finite", static_cast<double>(o.gamma_per_s(i)));
     }
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
-      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
     if (!isfinite(o.filter_tau_s) || o.filter_tau_s < Scalar(0))
       r.add("filter_tau_s", -1, "must be finite and not negative", static_cast<double>(o.filter_tau_s));
-    r.append(fingersmc::validate(o.model));
-    r.append(fingersmc::validate(o.safety));
-    r.append(fingersmc::validate(o.allocation));
+    Base::validateCommon(o, r);
     return r;
   }
 
