@@ -16,6 +16,7 @@ host_packages=(
   libbenchmark-dev     # Google Benchmark (not timed tests)
   python3 python3-matplotlib python3-numpy  # plots (Debian's /usr/bin/python3)
   clang llvm libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
+  clang-format         # the format_check test keeps the tree in .clang-format style
 )
 embedded_packages=(
   gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi

@@ -27,7 +27,7 @@ foreach(pair IN ITEMS "smc-model:model_sliding_mode.hpp" "ctc:computed_torque.hp
 endforeach()
 string(REPLACE ";" "," _cli_controllers "${_cli_controllers}")
 
-foreach(group IN ITEMS defaults help effects config errors)
+foreach(group IN ITEMS defaults help effects gains config errors)
   add_test(NAME cli_${group}
     COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py
             --exe $<TARGET_FILE:finger_sim> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_work

@@ -3,15 +3,20 @@
 
 #include "cli_text.hpp"
 
+#include "fingersmc/computed_torque.hpp"
+#include "fingersmc/model_sliding_mode.hpp"
+#include "fingersmc/pid.hpp"
 #include "fingersmc/sim/plant.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -70,6 +75,19 @@ const Key kKeys[] = {
      "smc: the paper's SMC (spec 5); smc-model: SMC with the computed equivalent control (paper "
      "eqs. 12-14); ctc: computed-torque PD; pid: independent-joint PID with gravity feed-forward. "
      "Default: smc"},
+    // The baselines' gains; their defaults are appended from each
+    // controller's Options (libraryDefault below), never repeated here.
+    {"boundary-layer", "PHI|P1,P2,P3",
+     "smc-model only: boundary-layer widths Phi on sigma [rad/s], > 0 (paper eq. 14). Default: "},
+    {"ctc-kp", "KP|KP1,KP2,KP3", "ctc only: stiffness Kp of the error dynamics [1/s^2], > 0. Default: "},
+    {"ctc-kd", "KD|KD1,KD2,KD3", "ctc only: damping Kd of the error dynamics [1/s], > 0. Default: "},
+    {"pid-kp", "KP|KP1,KP2,KP3", "pid only: proportional gains Kp [N m/rad], >= 0. Default: "},
+    {"pid-ki", "KI|KI1,KI2,KI3", "pid only: integral gains Ki [N m/(rad s)], >= 0. Default: "},
+    {"pid-kd", "KD|KD1,KD2,KD3",
+     "pid only: derivative gains Kd on the error rate [N m s/rad], >= 0. Default: "},
+    {"pid-integral-limit", "I|I1,I2,I3",
+     "pid only: bound on the integral torque |I_k| (anti-windup clamp) [N m], >= 0. Default: "},
+    {"pid-no-gravity-ff", "", "pid only: no gravity feed-forward G(theta) of the controller's model"},
     {"integrator", "cvode|erk",
      "Plant integrator: CVODE (the reference path) or ARKODE ERKStep Dormand-Prince (fast). "
      "Default: cvode"},
@@ -147,8 +165,11 @@ std::vector<std::string> splitCommas(const std::string& text) {
   return parts;
 }
 
-/// n1 or n3 comma-separated numbers; each must be positive when asked.
-std::vector<double> parseList(const RawValue& r, std::size_t n_a, std::size_t n_b, bool positive) {
+/// What each number of a list must be.
+enum class Bound { any, positive, non_negative };
+
+/// n_a or n_b comma-separated numbers, each within its bound.
+std::vector<double> parseList(const RawValue& r, std::size_t n_a, std::size_t n_b, Bound bound) {
   const auto parts = splitCommas(r.text);
   if (parts.size() != n_a && parts.size() != n_b) {
     std::string want = std::to_string(n_a);
@@ -160,16 +181,21 @@ std::vector<double> parseList(const RawValue& r, std::size_t n_a, std::size_t n_
   for (std::size_t i = 0; i < parts.size(); ++i) {
     Source s = r.source;
     const double x = parseNumber(parts[i], s);
-    if (positive && !(x > 0.0)) {
+    if (bound == Bound::positive && !(x > 0.0)) {
       fail(s, "value " + std::to_string(i + 1) + " must be positive (got " + cli::trimmed(parts[i]) + ")");
+    }
+    if (bound == Bound::non_negative && x < 0.0) {
+      fail(s,
+           "value " + std::to_string(i + 1) + " must not be negative (got " + cli::trimmed(parts[i]) + ")");
     }
     v.push_back(x + 0.0);
   }
   return v;
 }
 
-fingersmc::JointVector<double> parseJointList(const RawValue& r) {
-  const auto v = parseList(r, 1, 3, true);
+/// One value for all joints or MCP,PIP,DIP.
+fingersmc::JointVector<double> parseJointList(const RawValue& r, Bound bound = Bound::positive) {
+  const auto v = parseList(r, 1, 3, bound);
   if (v.size() == 1) return fingersmc::JointVector<double>::Constant(v[0]);
   return {v[0], v[1], v[2]};
 }
@@ -289,6 +315,29 @@ std::map<std::string, RawValue> readConfigFile(const std::string& path) {
   return values;
 }
 
+std::string jointText(const fingersmc::JointVector<double>& v) {
+  return cli::shortestNumber(v(0)) + "," + cli::shortestNumber(v(1)) + "," + cli::shortestNumber(v(2));
+}
+
+/// The default a key's help text ends with when it is the library's own
+/// (the simulator's tolerances, the baselines' gains), named with its source.
+std::string libraryDefault(const std::string& key) {
+  const fingersmc::sim::PlantOptions plant{};
+  const fingersmc::ModelSlidingModeController<double>::Options smc_model{};
+  const fingersmc::ComputedTorqueController<double>::Options ctc{};
+  const fingersmc::PidController<double>::Options pid{};
+  if (key == "rtol") return cli::shortestNumber(plant.rtol) + " (sim::PlantOptions)";
+  if (key == "atol") return cli::shortestNumber(plant.atol) + " (sim::PlantOptions)";
+  if (key == "boundary-layer") return jointText(smc_model.boundary_layer_rad_s) + " (model_sliding_mode.hpp)";
+  if (key == "ctc-kp") return jointText(ctc.kp_per_s2) + " (computed_torque.hpp)";
+  if (key == "ctc-kd") return jointText(ctc.kd_per_s) + " (computed_torque.hpp)";
+  if (key == "pid-kp") return jointText(pid.kp_Nm_per_rad) + " (pid.hpp)";
+  if (key == "pid-ki") return jointText(pid.ki_Nm_per_rad_s) + " (pid.hpp)";
+  if (key == "pid-kd") return jointText(pid.kd_Nms_per_rad) + " (pid.hpp)";
+  if (key == "pid-integral-limit") return jointText(pid.integral_limit_Nm) + " (pid.hpp)";
+  return "";
+}
+
 fs::path executableDir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -384,12 +433,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   for (const Key& k : kKeys) {
     const std::string flag = std::string("--") + k.name;
     CLI::Option* o = nullptr;
-    std::string help = k.help;
-    // The tolerances' defaults are the simulator's own (PlantOptions).
-    if (flag == "--rtol")
-      help += cli::shortestNumber(fingersmc::sim::PlantOptions{}.rtol) + " (sim::PlantOptions)";
-    if (flag == "--atol")
-      help += cli::shortestNumber(fingersmc::sim::PlantOptions{}.atol) + " (sim::PlantOptions)";
+    const std::string help = k.help + libraryDefault(k.name);
     if (k.type_name[0] == '\0') {
       // Const: CLI11's add_flag(name, T&) takes a non-const string as the
       // variable to store the flag's value in, not as its description.
@@ -518,7 +562,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   }
   if (const RawValue* r = get("model-scale")) out.model_scale = parsePositive(*r);
   if (const RawValue* r = get("gravity")) {
-    const auto v = parseList(*r, 2, 2, false);
+    const auto v = parseList(*r, 2, 2, Bound::any);
     out.gravity_mps2 = {v[0], v[1]};
   }
   if (const RawValue* r = get("controller")) {
@@ -537,28 +581,42 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   if (const RawValue* r = get("atol")) out.atol = parsePositive(*r);
   if (const RawValue* r = get("fit-order")) out.fit_order = parseFitOrder(*r);
   if (const RawValue* r = get("quiet")) out.quiet = parseBool(*r);
+  if (const RawValue* r = get("boundary-layer")) out.boundary_layer_rad_s = parseJointList(*r);
+  if (const RawValue* r = get("ctc-kp")) out.ctc_kp_per_s2 = parseJointList(*r);
+  if (const RawValue* r = get("ctc-kd")) out.ctc_kd_per_s = parseJointList(*r);
+  if (const RawValue* r = get("pid-kp")) out.pid_kp_Nm_per_rad = parseJointList(*r, Bound::non_negative);
+  if (const RawValue* r = get("pid-ki")) out.pid_ki_Nm_per_rad_s = parseJointList(*r, Bound::non_negative);
+  if (const RawValue* r = get("pid-kd")) out.pid_kd_Nms_per_rad = parseJointList(*r, Bound::non_negative);
+  if (const RawValue* r = get("pid-integral-limit"))
+    out.pid_integral_limit_Nm = parseJointList(*r, Bound::non_negative);
+  if (const RawValue* r = get("pid-no-gravity-ff")) out.pid_gravity_feedforward = !parseBool(*r);
 
   // A gain the chosen controller does not have is an error, not silently
   // ignored: --gamma with --controller pid would change nothing.
   struct Applies {
     const char* key;
-    bool smc, smc_model, ctc, pid;
+    std::initializer_list<ControllerKind> to;
   };
-  static const Applies kApplies[] = {{"lambda", true, true, false, false},
-                                     {"gamma", true, true, false, false},
-                                     {"filter-tau", true, false, false, false},
-                                     {"init-ueq", true, false, false, false}};
+  using CK = ControllerKind;
+  static const Applies kApplies[] = {{"lambda", {CK::smc, CK::smc_model}},
+                                     {"gamma", {CK::smc, CK::smc_model}},
+                                     {"filter-tau", {CK::smc}},
+                                     {"init-ueq", {CK::smc}},
+                                     {"boundary-layer", {CK::smc_model}},
+                                     {"ctc-kp", {CK::ctc}},
+                                     {"ctc-kd", {CK::ctc}},
+                                     {"pid-kp", {CK::pid}},
+                                     {"pid-ki", {CK::pid}},
+                                     {"pid-kd", {CK::pid}},
+                                     {"pid-integral-limit", {CK::pid}},
+                                     {"pid-no-gravity-ff", {CK::pid}}};
   for (const Applies& a : kApplies) {
     const RawValue* r = get(a.key);
-    if (r == nullptr) continue;
-    const bool ok = (out.controller == ControllerKind::smc && a.smc) ||
-                    (out.controller == ControllerKind::smc_model && a.smc_model) ||
-                    (out.controller == ControllerKind::ctc && a.ctc) ||
-                    (out.controller == ControllerKind::pid && a.pid);
-    if (!ok) {
-      fail(r->source, std::string("does not apply to --controller ") + toString(out.controller) +
-                          (a.smc_model ? " (only to smc and smc-model)" : " (only to smc)"));
-    }
+    if (r == nullptr || std::find(a.to.begin(), a.to.end(), out.controller) != a.to.end()) continue;
+    std::string names;
+    for (const CK kind : a.to) names += std::string(names.empty() ? "" : " and ") + toString(kind);
+    fail(r->source, std::string("does not apply to --controller ") + toString(out.controller) + " (only to " +
+                        names + ")");
   }
 
   // Run length: dt at most the duration, at most kMaxSamples intervals

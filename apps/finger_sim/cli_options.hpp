@@ -48,9 +48,19 @@ struct CliOptions {
   IntegratorKind integrator = IntegratorKind::cvode;
   std::optional<double> rtol;  ///< empty: the simulator's default
   std::optional<double> atol;  ///< empty: the simulator's default
-  int fit_order = 6;           ///< paper section 4
-  bool quiet = false;          ///< no summary on stdout
-  std::string config_path;     ///< the --config file, if any
+  // Gains of the baselines (--boundary-layer, --ctc-*, --pid-*); empty: the
+  // controller's own default (its Options in include/fingersmc/).
+  std::optional<fingersmc::JointVector<double>> boundary_layer_rad_s;   ///< smc-model: Phi
+  std::optional<fingersmc::JointVector<double>> ctc_kp_per_s2;          ///< ctc: Kp
+  std::optional<fingersmc::JointVector<double>> ctc_kd_per_s;           ///< ctc: Kd
+  std::optional<fingersmc::JointVector<double>> pid_kp_Nm_per_rad;      ///< pid: Kp
+  std::optional<fingersmc::JointVector<double>> pid_ki_Nm_per_rad_s;    ///< pid: Ki
+  std::optional<fingersmc::JointVector<double>> pid_kd_Nms_per_rad;     ///< pid: Kd
+  std::optional<fingersmc::JointVector<double>> pid_integral_limit_Nm;  ///< pid: I_max
+  bool pid_gravity_feedforward = true;                                  ///< false with --pid-no-gravity-ff
+  int fit_order = 6;                                                    ///< paper section 4
+  bool quiet = false;                                                   ///< no summary on stdout
+  std::string config_path;                                              ///< the --config file, if any
 };
 
 /// What parseCommandLine() asks main to do.

@@ -45,6 +45,13 @@ const char* flagOfField(const std::string& field) {
       {"smc.dt_s", "--dt"},
       {"smc_model.lambda_per_s", "--lambda"},
       {"smc_model.gamma_per_s", "--gamma"},
+      {"smc_model.boundary_layer_rad_s", "--boundary-layer"},
+      {"ctc.kp_per_s2", "--ctc-kp"},
+      {"ctc.kd_per_s", "--ctc-kd"},
+      {"pid.kp_Nm_per_rad", "--pid-kp"},
+      {"pid.ki_Nm_per_rad_s", "--pid-ki"},
+      {"pid.kd_Nms_per_rad", "--pid-kd"},
+      {"pid.integral_limit_Nm", "--pid-integral-limit"},
       {"model_scale", "--model-scale"},
       {"plant.fault.mu_Nm", "--fault-mu"},
       {"plant.fault.time_s", "--fault-time"},
@@ -75,6 +82,15 @@ sim::ScenarioOptions scenarioOf(const CliOptions& c,
   // (the parser refuses these flags for ctc and pid).
   o.smc_model.lambda_per_s = c.lambda_per_s;
   o.smc_model.gamma_per_s = c.gamma_per_s;
+  // The baselines' own gains, where given (else their Options' defaults).
+  if (c.boundary_layer_rad_s) o.smc_model.boundary_layer_rad_s = *c.boundary_layer_rad_s;
+  if (c.ctc_kp_per_s2) o.ctc.kp_per_s2 = *c.ctc_kp_per_s2;
+  if (c.ctc_kd_per_s) o.ctc.kd_per_s = *c.ctc_kd_per_s;
+  if (c.pid_kp_Nm_per_rad) o.pid.kp_Nm_per_rad = *c.pid_kp_Nm_per_rad;
+  if (c.pid_ki_Nm_per_rad_s) o.pid.ki_Nm_per_rad_s = *c.pid_ki_Nm_per_rad_s;
+  if (c.pid_kd_Nms_per_rad) o.pid.kd_Nms_per_rad = *c.pid_kd_Nms_per_rad;
+  if (c.pid_integral_limit_Nm) o.pid.integral_limit_Nm = *c.pid_integral_limit_Nm;
+  o.pid.gravity_feedforward = c.pid_gravity_feedforward;
   o.model_scale = c.model_scale;
   // The controller's model copies the plant's (spec 7), gravity included.
   o.plant.params.gravity_mps2 = c.gravity_mps2;

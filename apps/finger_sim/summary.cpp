@@ -59,7 +59,8 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
       break;
     case ControllerKind::pid:
       os << "Kp " << list3(o.pid.kp_Nm_per_rad) << " N m/rad, Ki " << list3(o.pid.ki_Nm_per_rad_s)
-         << " N m/(rad s), Kd " << list3(o.pid.kd_Nms_per_rad) << " N m s/rad, gravity feed-forward "
+         << " N m/(rad s), Kd " << list3(o.pid.kd_Nms_per_rad) << " N m s/rad, I_max "
+         << list3(o.pid.integral_limit_Nm) << " N m, gravity feed-forward "
          << (o.pid.gravity_feedforward ? "on" : "off");
       break;
   }

@@ -5,7 +5,7 @@
     test_cli.py --exe FINGER_SIM --workdir DIR --group GROUP [--plot SCRIPT]
                 [--controllers smc,ctc,...]
 
-Groups (one ctest test each): defaults, help, effects, config, errors,
+Groups (one ctest test each): defaults, help, effects, gains, config, errors,
 plots. Each check states its tolerance and why. Python standard library
 only, except the plots group (matplotlib via the plot script).
 """
@@ -31,6 +31,7 @@ PAPER_MAX_DEG = (0.1, 0.8, 0.8)  # paper section 4, with the fault
 MASS = (0.0090, 0.0032, 0.0010)
 LENGTH = (0.038, 0.021, 0.016)
 COM = (0.0165, 0.0091, 0.0068)
+INERTIA = (1.1291e-6, 1.3303e-7, 2.3656e-8)
 
 EXE = None
 WORK = None
@@ -98,6 +99,24 @@ def gravity_torque(th, g=(0.0, -9.81), scale=1.0):
             for j in range(l + 1):
                 G[j] -= scale * MASS[i] * length * dot
     return G
+
+
+def mass_matrix(th):
+    """M = sum_i m_i Jv_i^T Jv_i + I_i Jw_i^T Jw_i of the centres of mass
+    (spec 3), from the point Jacobians written out independently."""
+    angles = [th[0], th[0] + th[1], th[0] + th[1] + th[2]]
+    M = [[0.0] * 3 for _ in range(3)]
+    for i in range(3):
+        J = [[0.0, 0.0] for _ in range(3)]  # column j: d p_ci / d th_j
+        for l in range(i + 1):
+            length = COM[l] if l == i else LENGTH[l]
+            for j in range(l + 1):
+                J[j][0] -= length * math.sin(angles[l])
+                J[j][1] += length * math.cos(angles[l])
+        for a in range(i + 1):
+            for b in range(i + 1):
+                M[a][b] += MASS[i] * (J[a][0] * J[b][0] + J[a][1] * J[b][1]) + INERTIA[i]
+    return M
 
 
 def significant_digits(s):
@@ -208,12 +227,14 @@ def group_help():
     rc, out, err = run(["--help"], expect=0)
     flags = ["--reference", "--out", "--duration", "--dt", "--lambda", "--gamma", "--filter-tau", "--fault-mu",
              "--fault-time", "--no-fault", "--friction", "--init-ueq", "--model-scale", "--gravity", "--controller",
-             "--integrator", "--rtol", "--atol", "--config", "--fit-order", "--quiet", "--version", "--help"]
+             "--integrator", "--rtol", "--atol", "--boundary-layer", "--ctc-kp", "--ctc-kd", "--pid-kp", "--pid-ki",
+             "--pid-kd", "--pid-integral-limit", "--pid-no-gravity-ff",
+             "--config", "--fit-order", "--quiet", "--version", "--help"]
     for f in flags:
         check(f in out, f"--help lists {f}")
     # Every flag with a value states its default.
     for f in flags[:-3]:
-        if f in ("--no-fault", "--quiet", "--config"):
+        if f in ("--no-fault", "--quiet", "--config", "--pid-no-gravity-ff"):
             continue
         text = out[out.index(f):]
         nxt = min([text.find("\n  --", 1)] + [len(text)])
@@ -378,6 +399,85 @@ def group_effects(controllers):
                   f"--controller {kind} (not in this build): exit 2 naming the flag (rc {rc}: {err.strip()})")
 
 
+def group_baseline_gains(controllers):
+    """The baselines' gain flags reach their controllers (--boundary-layer,
+    --ctc-*, --pid-*): each law checked on the trace where its terms are known."""
+    def tail_rows(c):
+        # After the data (t > 0.96 s) the reference holds: th_r' = th_r'' = 0.
+        return [k for k, t in enumerate(c["t"]) if t > 0.961]
+
+    if "smc-model" in controllers:
+        # k = 0: same state and u_eq in both runs, |sigma_0| = (0.027, 1.06,
+        # 0.28) rad/s beyond both layers, so u - u_eq = M Gamma Phi sign(sigma)
+        # doubles with Phi (1e-12 rel: one product with M).
+        t1 = trace_of(["--controller", "smc-model", "--boundary-layer", "0.005"], "eff_layer1")
+        t2 = trace_of(["--controller", "smc-model", "--boundary-layer", "0.01,0.01,0.01"], "eff_layer2")
+        if t1 and t2:
+            a, b2 = t1[2], t2[2]
+            ratios = [(b2[f"u_{j}"][0] - b2[f"u_eq_hat_{j}"][0]) / (a[f"u_{j}"][0] - a[f"u_eq_hat_{j}"][0])
+                      for j in (1, 2, 3)]
+            check(all(abs(r - 2.0) < 1e-12 for r in ratios),
+                  f"--boundary-layer doubled: the saturated reaching torque at k=0 doubles ({ratios})")
+    if "ctc" in controllers:
+        # u - u_eq_hat = M(th) (Kp e + Kd e') (the trace's sigma is spec 5's
+        # for every controller); with th_r' = 0, e' = -omega. 1e-9 relative to
+        # the largest component: M here and in the library round differently.
+        kp, kd = (4000.0, 9000.0, 16000.0), (130.0, 190.0, 260.0)
+        tr = trace_of(["--controller", "ctc", "--ctc-kp", "4000,9000,16000", "--ctc-kd", "130,190,260",
+                       "--duration", "1.1"], "eff_ctc")
+        if tr:
+            c = tr[2]
+            worst = 0.0
+            for k in tail_rows(c):
+                M = mass_matrix([c[f"theta_{j}"][k] for j in (1, 2, 3)])
+                pd = [kp[j] * (c[f"theta_ref_{j + 1}"][k] - c[f"theta_{j + 1}"][k]) - kd[j] * c[f"omega_{j + 1}"][k]
+                      for j in range(3)]
+                want = [sum(M[a][b] * pd[b] for b in range(3)) for a in range(3)]
+                got = [c[f"u_{j + 1}"][k] - c[f"u_eq_hat_{j + 1}"][k] for j in range(3)]
+                scale = max(abs(w) for w in want)
+                worst = max([worst] + [abs(g - w) / scale for g, w in zip(got, want)])
+            check(worst < 1e-9, f"--ctc-kp/--ctc-kd: u - u_eq = M (Kp e + Kd e') (worst relative {worst:.3g})")
+    if "pid" in controllers:
+        # u_k - u_eq_hat_k = Kp e_k + Kd e'_k + I_k, I_k = I_{k-1} + Ki dt e_k inside
+        # the clamp: with th_r' = 0 the integral recovered from the trace
+        # must follow that recursion (1e-14 N m: a few ulp of the 1e-3 N m
+        # torques), and u_eq_hat (the feed-forward) is 0 without gravity ff.
+        kp, ki, kd = (0.1, 0.015, 0.004), (5.0, 0.5, 0.2), (2e-3, 2e-4, 3e-5)
+        tr = trace_of(["--controller", "pid", "--pid-kp", "0.1,0.015,0.004", "--pid-ki", "5,0.5,0.2",
+                       "--pid-kd", "2e-3,2e-4,3e-5", "--pid-no-gravity-ff", "--duration", "1.1"], "eff_pid")
+        if tr:
+            c = tr[2]
+            check(all(v == 0.0 for j in (1, 2, 3) for v in c[f"u_eq_hat_{j}"]),
+                  "--pid-no-gravity-ff: the feed-forward u_eq_hat is 0 throughout")
+            rows = tail_rows(c)
+            worst = 0.0
+            for k0, k1 in zip(rows, rows[1:]):
+                for j in range(3):
+                    def integral(k):
+                        e = c[f"theta_ref_{j + 1}"][k] - c[f"theta_{j + 1}"][k]
+                        fb = c[f"u_{j + 1}"][k] - c[f"u_eq_hat_{j + 1}"][k]
+                        return fb - kp[j] * e + kd[j] * c[f"omega_{j + 1}"][k]
+                    e1 = c[f"theta_ref_{j + 1}"][k1] - c[f"theta_{j + 1}"][k1]
+                    worst = max(worst, abs(integral(k1) - integral(k0) - ki[j] * 0.001 * e1))
+            check(worst < 1e-14, f"--pid-kp/-ki/-kd: the PID law and its integral hold (worst {worst:.3g} N m)")
+        # --pid-integral-limit: the integral recovered as above never exceeds
+        # the clamp (1e-9 rel: its recovery subtracts rounded products), and
+        # sits at it for part of the tail (the start transient winds it up).
+        lim = 2e-5
+        tr = trace_of(["--controller", "pid", "--pid-kp", "0.1,0.015,0.004", "--pid-kd", "2e-3,2e-4,3e-5",
+                       "--pid-integral-limit", str(lim), "--duration", "1.1"], "eff_pid_lim")
+        if tr:
+            c = tr[2]
+            peak = 0.0
+            for k in tail_rows(c):
+                for j in range(3):
+                    e = c[f"theta_ref_{j + 1}"][k] - c[f"theta_{j + 1}"][k]
+                    fb = c[f"u_{j + 1}"][k] - c[f"u_eq_hat_{j + 1}"][k]
+                    peak = max(peak, abs(fb - kp[j] * e + kd[j] * c[f"omega_{j + 1}"][k]))
+            check(lim * (1 - 1e-6) <= peak <= lim * (1 + 1e-9),
+                  f"--pid-integral-limit {lim}: |I_k| reaches and never exceeds the limit (peak {peak!r})")
+
+
 def group_config():
     d = fresh_dir("config")
     args = ["--fault-mu", "1e-3", "--lambda", "40,50,60", "--duration", "0.7", "--gravity", "0,-5"]
@@ -413,8 +513,19 @@ def group_config():
     nf = read_trace(os.path.join(d, "nf.csv"))[2]["tau_fault_2"]
     mu = read_trace(os.path.join(d, "nf_mu.csv"))[2]["tau_fault_2"]
     check(all(v == 0 for v in nf) and any(v != 0 for v in mu), "no-fault in the file; --fault-mu on the command line wins")
+    # The baselines' gains from a file equal the same flags (byte-identical traces).
+    pid_args = ["--controller", "pid", "--pid-kp", "0.1,0.015,0.004", "--pid-no-gravity-ff", "--duration", "0.3"]
+    run(pid_args + ["--out", "pid_flags.csv", "--quiet"], cwd=d, expect=0)
+    with open(os.path.join(d, "pid.toml"), "w") as f:
+        f.write("controller = pid\npid_kp = [0.1, 0.015, 0.004]\npid-no-gravity-ff = true\nduration = 0.3\n"
+                "out = pid_file.csv\nquiet = true\n")
+    run(["--config", "pid.toml"], cwd=d, expect=0)
+    if check(os.path.isfile(os.path.join(d, "pid_file.csv")), "--config pid.toml writes its trace"):
+        check(open(os.path.join(d, "pid_flags.csv"), "rb").read() == open(os.path.join(d, "pid_file.csv"), "rb").read(),
+              "--config with pid gains gives the byte-identical trace of the same flags")
     # Errors name file:line and key.
     cases = [
+        ("ctc-kp = 100\n", "bad.toml:1: field 'ctc-kp': does not apply to --controller smc"),
         ("dt = -1\n", "bad.toml:1: field 'dt': must be positive"),
         ("# c\n\nbogus = 1\n", "bad.toml:3: field 'bogus': unknown key"),
         ("dt = 0.001\ndt = 0.002\n", "bad.toml:2: field 'dt': given twice"),
@@ -506,6 +617,13 @@ def group_errors():
         (["--controller", "pid", "--gamma", "100"], "--gamma: does not apply to --controller pid"),
         (["--controller", "ctc", "--filter-tau", "0.002"], "--filter-tau: does not apply to --controller ctc"),
         (["--controller", "smc-model", "--init-ueq", "zero"], "--init-ueq: does not apply to --controller smc-model"),
+        (["--ctc-kp", "1000"], "--ctc-kp: does not apply to --controller smc (only to ctc)"),
+        (["--controller", "pid", "--boundary-layer", "1"], "--boundary-layer: does not apply to --controller pid"),
+        (["--controller", "ctc", "--pid-no-gravity-ff"], "--pid-no-gravity-ff: does not apply to --controller ctc"),
+        (["--controller", "smc-model", "--boundary-layer", "0"], "--boundary-layer: value 1 must be positive"),
+        (["--controller", "ctc", "--ctc-kd", "1,2"], "--ctc-kd: expected 1 or 3"),
+        (["--controller", "pid", "--pid-ki", "1,-1,2"], "--pid-ki: value 2 must not be negative"),
+        (["--controller", "pid", "--pid-integral-limit", "nan"], "--pid-integral-limit: must be a finite number"),
     ]
     before = sorted(os.listdir(d))
     for args, want in bad:
@@ -577,7 +695,7 @@ def main():
     ap.add_argument("--exe", required=True)
     ap.add_argument("--workdir", required=True)
     ap.add_argument("--group", required=True,
-                    choices=["defaults", "help", "effects", "config", "errors", "plots"])
+                    choices=["defaults", "help", "effects", "gains", "config", "errors", "plots"])
     ap.add_argument("--plot", default=None)
     ap.add_argument("--controllers", default="smc")
     a = ap.parse_args()
@@ -592,6 +710,8 @@ def main():
         group_help()
     elif a.group == "effects":
         group_effects(set(a.controllers.split(",")))
+    elif a.group == "gains":
+        group_baseline_gains(set(a.controllers.split(",")))
     elif a.group == "config":
         group_config()
     elif a.group == "errors":

@@ -48,6 +48,9 @@ using fingersmc::TendonForces;
 /// processor clock, so 40 instructions per count (issue 7).
 constexpr double kInstructionsPerTick = 1e9 / 25e6;
 
+/// Largest stack a step may use below its caller [bytes] (see compare()).
+constexpr std::uint32_t kStackBudgetBytes = 512;
+
 /// The recorded default scenario: inputs (double and rounded to float) and
 /// the closed loop's u_k.
 struct Recording {
@@ -176,8 +179,15 @@ float bitsToFloat(std::uint32_t bits) {
   return f;
 }
 
+/// What the firmware's end line reports besides the samples.
+struct FirmwareTotals {
+  double overhead_ticks = 0;          ///< the cost of two SysTick reads
+  std::uint32_t stack_cpp_bytes = 0;  ///< stack of step() and step() with tendon forces (high-water mark)
+  std::uint32_t stack_c_bytes = 0;    ///< stack of the C interface's step_tendons
+};
+
 std::vector<FirmwareSample> parseFirmwareOutput(const std::string& path, std::size_t expected,
-                                                double& overhead_ticks) {
+                                                FirmwareTotals& totals) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the firmware output");
   std::vector<FirmwareSample> samples;
@@ -214,9 +224,9 @@ std::vector<FirmwareSample> parseFirmwareOutput(const std::string& path, std::si
     } else if (line.rfind("E ", 0) == 0) {
       std::istringstream s(line.substr(2));
       std::uint32_t overhead = 0;
-      s >> std::hex >> overhead;
-      if (!s) fail("the end line needs the timer overhead");
-      overhead_ticks = overhead;
+      s >> std::hex >> overhead >> totals.stack_cpp_bytes >> totals.stack_c_bytes;
+      if (!s) fail("the end line needs the timer overhead and the two stack depths");
+      totals.overhead_ticks = overhead;
       ended = true;
     }
   }
@@ -266,8 +276,9 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
             bool exact) {
   const Recording rec = recordDefaultScenario(csv);
   const std::size_t n = rec.state.size();
-  double overhead_ticks = 0;
-  const std::vector<FirmwareSample> fw = parseFirmwareOutput(qemu_output, n, overhead_ticks);
+  FirmwareTotals totals;
+  const std::vector<FirmwareSample> fw = parseFirmwareOutput(qemu_output, n, totals);
+  const double overhead_ticks = totals.overhead_ticks;
   const HostRun host_f = runOnFloatInputs<float>(rec);
   const HostRun host_d = runOnFloatInputs<double>(rec);
 
@@ -387,6 +398,17 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
     std::printf("  budget: mean of step() + allocation <= %.0f  %s\n", max_mean_instructions,
                 verdict(tendons.mean <= max_mean_instructions));
   }
+  // Stack: the deepest the probes wrote below their caller over the run
+  // (painted stack, firmware/replay_main.cpp). The budget keeps room for a
+  // firmware's own frames and interrupts within a few KiB of stack; it
+  // fails when the control path starts to put large objects on the stack.
+  std::printf(
+      "stack per step (high-water mark below the caller, painted stack):\n"
+      "  step(), with or without allocation  %u B\n"
+      "  C interface step_tendons            %u B\n"
+      "  budget: each <= %u B  %s\n",
+      totals.stack_cpp_bytes, totals.stack_c_bytes, kStackBudgetBytes,
+      verdict(totals.stack_cpp_bytes <= kStackBudgetBytes && totals.stack_c_bytes <= kStackBudgetBytes));
   std::printf("replay: %s\n", failed == 0 ? "passed" : "FAILED");
   return failed == 0 ? 0 : 1;
 }

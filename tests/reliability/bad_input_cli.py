@@ -118,6 +118,23 @@ def finger_sim_cases():
     for flag, values in numeric.items():
         for v in values:
             c.append(("--%s %r" % (flag, v), "sim", ["--%s" % flag, v], r"^--%s\b" % re.escape(flag)))
+    # The baselines' gains, each with the controller it belongs to (PID gains
+    # may be 0: a P, PI or PD controller is valid input).
+    baseline = {
+        ("boundary-layer", "smc-model"): ["0", "-1", "nan", "inf", "1,2", "abc"],
+        ("ctc-kp", "ctc"): ["0", "-1", "nan", "inf", "1,2,3,4"],
+        ("ctc-kd", "ctc"): ["0", "-1", "nan", "1,,3"],
+        ("pid-kp", "pid"): ["-1", "nan", "inf", "1,2"],
+        ("pid-ki", "pid"): ["-1", "nan", "0.1,-0.1,0.1"],
+        ("pid-kd", "pid"): ["-1e-9", "inf", "abc"],
+        ("pid-integral-limit", "pid"): ["-1", "nan", "inf"],
+    }
+    for (flag, kind), values in baseline.items():
+        for v in values:
+            c.append(("--controller %s --%s %r" % (kind, flag, v), "sim", ["--controller", kind, "--%s" % flag, v],
+                      r"^--%s\b" % re.escape(flag)))
+        c.append(("--%s with --controller smc" % flag, "sim", ["--%s" % flag, "1"],
+                  r"^--%s: does not apply to --controller smc" % re.escape(flag)))
     for flag in ["controller", "integrator", "friction", "init-ueq"]:
         c.append(("--%s bogus" % flag, "sim", ["--%s" % flag, "bogus"], r"^--%s: expected one of" % flag))
     # Absurd sizes: refused with the estimate (samples, size, time).

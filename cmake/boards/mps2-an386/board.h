@@ -39,6 +39,36 @@ static inline uint32_t board_systick_elapsed(uint32_t start, uint32_t end) {
   return (start - end) & 0xFFFFFFu;
 }
 
+/** The word board_stack_paint() fills the free stack with. */
+#define BOARD_STACK_PAINT 0xC5C5C5C5u
+
+/** The current stack pointer. */
+static inline uint32_t board_stack_pointer(void) {
+  uint32_t sp;
+  __asm volatile("mov %0, sp" : "=r"(sp));
+  return sp;
+}
+
+/** Fills the `bytes` below the caller's stack pointer with BOARD_STACK_PAINT
+ * (inline, so that it runs in the caller's frame and paints nothing in use;
+ * no interrupt may be enabled between this and board_stack_used()). */
+static inline __attribute__((always_inline)) void board_stack_paint(uint32_t bytes) {
+  volatile uint32_t* p = (volatile uint32_t*)(board_stack_pointer() - bytes);
+  volatile uint32_t* const end = (volatile uint32_t*)board_stack_pointer();
+  while (p < end) *p++ = BOARD_STACK_PAINT;
+}
+
+/** Stack used below the caller's stack pointer since board_stack_paint(bytes)
+ * in the same function [bytes]: the distance to the deepest word that no
+ * longer holds the paint. A frame reserved but never written is not seen;
+ * a result of `bytes` means the painted region was too small. */
+static inline __attribute__((always_inline)) uint32_t board_stack_used(uint32_t bytes) {
+  const volatile uint32_t* p = (const volatile uint32_t*)(board_stack_pointer() - bytes);
+  const volatile uint32_t* const end = (const volatile uint32_t*)board_stack_pointer();
+  while (p < end && *p == BOARD_STACK_PAINT) ++p;
+  return (uint32_t)((const volatile char*)end - (const volatile char*)p);
+}
+
 /** Waits for an interrupt (WFI). */
 static inline void board_wait_for_interrupt(void) { __asm volatile("wfi" ::: "memory"); }
 

@@ -10,7 +10,12 @@
 //   S k  u_alone[3] u[3] flexor[3] extensor[3] u_c[3] flexor_c[3]
 //        extensor_c[3] status fault ticks_alone ticks_tendons ticks_c
 //        (and four reserved words)
-//   E overhead_ticks
+//   E overhead_ticks stack_cpp_bytes stack_c_bytes
+// The stack figures are high-water marks below main's frame over the run:
+// the stack is painted (board_stack_paint) before the C call and again
+// before the two C++ calls, outside the timed intervals; the deepest word
+// written is the calls' stack (the C++ figure is the deeper of step() and
+// step() with tendon forces).
 #include <cstdint>
 #include <cstring>
 
@@ -27,6 +32,7 @@ using Controller = fingersmc::SlidingModeController<float>;
 Controller alone;
 Controller with_tendons;
 fingersmc_smc_f c_controller;
+constexpr std::uint32_t kStackPaintBytes = 4096;  // far below the 16 KiB reserve
 
 // Each timed call is an out-of-line function, and the SysTick reads are
 // volatile, so the compiler cannot move the step's work out of the timed
@@ -96,6 +102,7 @@ int main() {
   alone.reset(theta0);
   with_tendons.reset(theta0);
   fingersmc_smc_f_reset(&c_controller, first.theta_rad);
+  std::uint32_t stack_cpp = 0, stack_c = 0;
 
   board_systick_free_running();
   // The cost of the timing itself: two SysTick reads around an empty call.
@@ -131,13 +138,22 @@ int main() {
     float u_c[3];
     fingersmc_tendon_forces_f f_c;
 
+    // Each pair of SysTick reads encloses one call; painting and scanning
+    // the stack happen outside them (no interrupt is enabled).
+    board_stack_paint(kStackPaintBytes);
+    const std::uint32_t t2 = board_systick_now();
+    const fingersmc_status status_c = fingersmc_smc_f_step_tendons(&c_controller, &xc, &rc, u_c, &f_c);
+    const std::uint32_t t3 = board_systick_now();
+    const std::uint32_t used_c = board_stack_used(kStackPaintBytes);
+    board_stack_paint(kStackPaintBytes);
     const std::uint32_t t0 = board_systick_now();
     stepAlone(x, r, u_alone);
     const std::uint32_t t1 = board_systick_now();
     stepTendons(x, r, u, f);
-    const std::uint32_t t2 = board_systick_now();
-    const fingersmc_status status_c = fingersmc_smc_f_step_tendons(&c_controller, &xc, &rc, u_c, &f_c);
-    const std::uint32_t t3 = board_systick_now();
+    const std::uint32_t t1b = board_systick_now();
+    const std::uint32_t used_cpp = board_stack_used(kStackPaintBytes);
+    if (used_c > stack_c) stack_c = used_c;
+    if (used_cpp > stack_cpp) stack_cpp = used_cpp;
 
     line[used++] = 'S';
     line[used++] = ' ';
@@ -154,13 +170,15 @@ int main() {
     putHex(ok ? 0u : 1u);
     putHex(with_tendons.fault() || alone.fault() ? 1u : 0u);
     putHex(board_systick_elapsed(t0, t1));
-    putHex(board_systick_elapsed(t1, t2));
+    putHex(board_systick_elapsed(t1, t1b));
     putHex(board_systick_elapsed(t2, t3));
     for (int i = 0; i < 4; ++i) putHex(0u);
     endLine();
   }
   line[used++] = 'E';
   putHex(overhead);
+  putHex(stack_cpp);
+  putHex(stack_c);
   endLine();
   return 0;
 }
