@@ -152,6 +152,38 @@ TEST_CASE("ERK and CVODE plants agree on the paper scenario with stick-slip") {
   CHECK(cv.stats.stick_events >= 1);
 }
 
+TEST_CASE("fixed-step ERK takes exactly N steps per sample and converges at fifth order") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.plant.rtol = 1e-12;  // the reference: CVODE, tight
+  o.plant.atol = 1e-14;
+  const ScenarioResult tight = runScenario(o);
+  o.plant.integrator = Integrator::erk;
+  double err_prev = 0.0;
+  for (int n : {4, 8}) {
+    o.plant.erk_fixed_steps_per_sample = n;
+    const ScenarioResult r = runScenario(o);
+    const double err = maxAngleDifference(tight, r);
+    // Every sample takes n steps; only the segments cut by the fault's
+    // onset and the stick/slip events add a step each (a handful).
+    CHECK(r.stats.steps >= n * r.stats.samples);
+    CHECK(r.stats.steps <= n * r.stats.samples + n * (r.stats.root_events + 2));
+    CHECK(r.stats.error_test_failures == 0);
+    // The same stick and slip events as the adaptive plants.
+    CHECK(r.stats.stick_events == tight.stats.stick_events);
+    CHECK(r.stats.slip_events == tight.stats.slip_events);
+    if (n == 8) {
+      // Measured 3.1e-10 rad (docs/performance.md): within the 1e-9 rad of
+      // issue 6's accuracy target, with a factor 3 of margin.
+      CHECK(err < 1e-9);
+      // Halving the step divides a fifth-order method's error by about
+      // 2^5..2^6 (measured 61 from 4 to 8 steps): at least 16, so a
+      // lower-order error (a wrong stage or a lost step) fails.
+      CHECK(err_prev / err > 16.0);
+    }
+    err_prev = err;
+  }
+}
+
 TEST_CASE("CVODE BDF/Newton agrees with Adams/functional on the paper scenario") {
   ScenarioOptions o = defaultScenario(paperReference());
   o.duration_s = 0.6;  // through the fault and the first stick
@@ -368,6 +400,17 @@ TEST_CASE("plant options are validated field by field") {
   }
   CHECK(r.total() == 6);
   CHECK_THROWS_AS(Plant(p), std::invalid_argument);
+  // Fixed ERK steps: a whole number within its bound, and for ERK only.
+  PlantOptions f;
+  f.erk_fixed_steps_per_sample = 8;  // with the default CVODE integrator
+  CHECK(describe(PlantOptions::validate(f)).find("erk_fixed_steps_per_sample") != std::string::npos);
+  f.integrator = Integrator::erk;
+  CHECK(PlantOptions::validate(f).ok());
+  f.erk_fixed_steps_per_sample = -1;
+  CHECK(PlantOptions::validate(f).total() == 1);
+  f.max_steps_per_sample = 100;
+  f.erk_fixed_steps_per_sample = 101;
+  CHECK(PlantOptions::validate(f).total() == 1);
   CHECK(PlantOptions::validate(PlantOptions{}).ok());
   Plant ok(PlantOptions{});
   ok.reset(JointState<double>{}, 0.0);

@@ -41,12 +41,15 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-sim::ScenarioOptions scenario(Integrator integrator, double rtol, double dt_s) {
+/// rtol for the adaptive runs; fixed_steps > 0 selects ERK with that many
+/// fixed steps per sample (PlantOptions::erk_fixed_steps_per_sample).
+sim::ScenarioOptions scenario(Integrator integrator, double rtol, double dt_s, int fixed_steps = 0) {
   static const PolynomialReference<double> ref =
       io::fitReference(io::readReferenceCsv(FINGERSMC_DEFAULT_REFERENCE_CSV)).polynomial;
   sim::ScenarioOptions o = sim::defaultScenario(ref);
   o.plant.integrator = integrator;
   o.plant.rtol = rtol;
+  o.plant.erk_fixed_steps_per_sample = fixed_steps;
   o.dt_s = dt_s;
   return o;
 }
@@ -80,8 +83,9 @@ double maxError(const std::vector<JointVector<double>>& a, const std::vector<Joi
 
 /// Times runScenario (the rows go to a sink that keeps nothing: the loop's
 /// own cost) and reports its counters.
-void BM_closedLoop(benchmark::State& st, Integrator integrator, double rtol, double dt_s) {
-  const sim::ScenarioOptions o = scenario(integrator, rtol, dt_s);
+void BM_closedLoop(benchmark::State& st, Integrator integrator, double rtol, double dt_s,
+                   int fixed_steps = 0) {
+  const sim::ScenarioOptions o = scenario(integrator, rtol, dt_s, fixed_steps);
   double max_err = 0;
   try {
     max_err = maxError(angles(o), tightRun(dt_s));
@@ -121,17 +125,25 @@ void registerAll() {
     for (double rtol : {1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
       char name[96];
       std::snprintf(name, sizeof name, "BM_closedLoop/%s/rtol:%.0e/rate_Hz:1000", in.name, rtol);
-      benchmark::RegisterBenchmark(name, BM_closedLoop, in.integrator, rtol, 1e-3)
+      benchmark::RegisterBenchmark(name, BM_closedLoop, in.integrator, rtol, 1e-3, 0)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }
+  }
+  // ERK with N fixed steps per sample (no error control), at 1 kHz.
+  for (int n : {4, 6, 7, 8, 10}) {
+    char name[96];
+    std::snprintf(name, sizeof name, "BM_closedLoop/erk-fixed/steps:%d/rate_Hz:1000", n);
+    benchmark::RegisterBenchmark(name, BM_closedLoop, Integrator::erk, 1e-8, 1e-3, n)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   // The sampling-rate sweep at the default rtol 1e-8 (docs/figures/closed_loop_rate.png).
   for (const auto& in : integrators) {
     for (double rate : {250.0, 500.0, 1000.0, 2000.0, 5000.0, 10000.0}) {
       char name[96];
       std::snprintf(name, sizeof name, "BM_closedLoopRate/%s/rtol:1e-08/rate_Hz:%.0f", in.name, rate);
-      benchmark::RegisterBenchmark(name, BM_closedLoop, in.integrator, 1e-8, 1.0 / rate)
+      benchmark::RegisterBenchmark(name, BM_closedLoop, in.integrator, 1e-8, 1.0 / rate, 0)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }

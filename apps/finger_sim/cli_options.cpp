@@ -92,6 +92,10 @@ const Key kKeys[] = {
      "Plant integrator: CVODE (the reference path) or ARKODE ERKStep Dormand-Prince (fast). "
      "Default: cvode"},
     {"rtol", "R", "Relative tolerance of the integrator, in [1e-15, 1). Default: "},
+    {"erk-steps", "N",
+     "erk only: N fixed, equal steps per sample instead of adaptive ones (no error control: rtol and "
+     "atol are not used; 8 stays within 3e-10 rad on the paper scenario at 1 kHz, for about half the "
+     "cost), 0..100000; 0: adaptive. Default: 0"},
     {"atol", "A", "Absolute tolerance of the integrator [rad, rad/s], > 0. Default: "},
     {"fit-order", "N",
      "Order of the least-squares polynomial fitted to each joint, 0..10. Default: 6 (paper "
@@ -99,7 +103,8 @@ const Key kKeys[] = {
     {"quiet", "", "Print no summary (errors still go to stderr)"},
 };
 
-constexpr int kFitMaxOrder = 10;  // PolynomialReference<double>::kMaxOrder
+constexpr int kFitMaxOrder = 10;      // PolynomialReference<double>::kMaxOrder
+constexpr int kMaxErkSteps = 100000;  // sim::PlantOptions::validate()
 
 /// Where a raw value came from, for the error message.
 struct Source {
@@ -219,15 +224,17 @@ bool parseBool(const RawValue& r) {
   fail(r.source, "expected true or false (got " + cli::quoted(t) + ")");
 }
 
-int parseFitOrder(const RawValue& r) {
+/// A whole number in [lo, hi].
+int parseWholeNumber(const RawValue& r, int lo, int hi) {
   const std::string t = cli::trimmed(r.text);
   int v = 0;
   const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || res.ec != std::errc() || res.ptr != t.data() + t.size()) {
     fail(r.source, "expected a whole number (got " + cli::quoted(t) + ")");
   }
-  if (v < 0 || v > kFitMaxOrder) {
-    fail(r.source, "must be between 0 and " + std::to_string(kFitMaxOrder) + " (got " + t + ")");
+  if (v < lo || v > hi) {
+    fail(r.source,
+         "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + t + ")");
   }
   return v;
 }
@@ -579,7 +586,14 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   }
   if (const RawValue* r = get("rtol")) out.rtol = parsePositive(*r);
   if (const RawValue* r = get("atol")) out.atol = parsePositive(*r);
-  if (const RawValue* r = get("fit-order")) out.fit_order = parseFitOrder(*r);
+  if (const RawValue* r = get("fit-order")) out.fit_order = parseWholeNumber(*r, 0, kFitMaxOrder);
+  if (const RawValue* r = get("erk-steps")) {
+    out.erk_fixed_steps = parseWholeNumber(*r, 0, kMaxErkSteps);
+    if (out.integrator != IntegratorKind::erk) {
+      fail(r->source,
+           std::string("does not apply to --integrator ") + toString(out.integrator) + " (only to erk)");
+    }
+  }
   if (const RawValue* r = get("quiet")) out.quiet = parseBool(*r);
   if (const RawValue* r = get("boundary-layer")) out.boundary_layer_rad_s = parseJointList(*r);
   if (const RawValue* r = get("ctc-kp")) out.ctc_kp_per_s2 = parseJointList(*r);

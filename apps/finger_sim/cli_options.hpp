@@ -48,6 +48,7 @@ struct CliOptions {
   IntegratorKind integrator = IntegratorKind::cvode;
   std::optional<double> rtol;  ///< empty: the simulator's default
   std::optional<double> atol;  ///< empty: the simulator's default
+  int erk_fixed_steps = 0;     ///< --erk-steps: fixed ERK steps per sample (0: adaptive)
   // Gains of the baselines (--boundary-layer, --ctc-*, --pid-*); empty: the
   // controller's own default (its Options in include/fingersmc/).
   std::optional<fingersmc::JointVector<double>> boundary_layer_rad_s;   ///< smc-model: Phi

@@ -58,6 +58,7 @@ const char* flagOfField(const std::string& field) {
       {"plant.params.gravity_mps2", "--gravity"},
       {"plant.rtol", "--rtol"},
       {"plant.atol", "--atol"},
+      {"plant.erk_fixed_steps_per_sample", "--erk-steps"},
       {"controller", "--controller"},
       {"reference", "--reference"},
   };
@@ -112,6 +113,7 @@ sim::ScenarioOptions scenarioOf(const CliOptions& c,
       c.integrator == finger_sim::IntegratorKind::cvode ? sim::Integrator::cvode : sim::Integrator::erk;
   if (c.rtol) o.plant.rtol = *c.rtol;
   if (c.atol) o.plant.atol = *c.atol;
+  o.plant.erk_fixed_steps_per_sample = c.erk_fixed_steps;
   o.plant.fault.enabled = c.fault_enabled;
   o.plant.fault.mu_Nm = c.fault_mu_Nm;
   o.plant.fault.time_s = c.fault_time_s;

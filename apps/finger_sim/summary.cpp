@@ -65,10 +65,14 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
       break;
   }
   os << ", model scale " << fmt("%g", c.model_scale) << "\n";
-  os << "  run        " << fmt("%g", result.simulated_time_s) << " s at dt " << fmt("%g", o.dt_s)
-     << " s, rtol " << fmt("%g", o.plant.rtol) << ", atol " << fmt("%g", o.plant.atol) << ", gravity "
-     << fmt("%g", o.plant.params.gravity_mps2(0)) << "," << fmt("%g", o.plant.params.gravity_mps2(1))
-     << " m/s^2: " << facts.rows_written << " rows -> " << c.out_path << "\n";
+  const std::string accuracy =
+      o.plant.erk_fixed_steps_per_sample > 0
+          ? std::to_string(o.plant.erk_fixed_steps_per_sample) + " fixed steps per sample"
+          : "rtol " + fmt("%g", o.plant.rtol) + ", atol " + fmt("%g", o.plant.atol);
+  os << "  run        " << fmt("%g", result.simulated_time_s) << " s at dt " << fmt("%g", o.dt_s) << " s, "
+     << accuracy << ", gravity " << fmt("%g", o.plant.params.gravity_mps2(0)) << ","
+     << fmt("%g", o.plant.params.gravity_mps2(1)) << " m/s^2: " << facts.rows_written << " rows -> "
+     << c.out_path << "\n";
 
   char head[160];
   std::snprintf(head, sizeof head, "%-26s %10s %10s %10s\n", "tracking error [deg]", "MCP", "PIP", "DIP");

@@ -54,7 +54,11 @@ const Key kKeys[] = {
      "Plant integrator: CVODE (the reference path) or ARKODE ERKStep Dormand-Prince (fast). Default: "
      "cvode"},
     {"rtol", "R", "Relative tolerance of the integrator, > 0. Default: the simulator's (1e-8)"},
-    {"atol", "A", "Absolute tolerance of the integrator, > 0. Default: the simulator's (1e-10)"},
+    {"atol", "A", "Absolute tolerance of the integrator, > 0. Default: the simulator's (1e-9)"},
+    {"erk-steps", "N",
+     "erk only: N fixed, equal steps per sample instead of adaptive ones (no error control; 8 stays "
+     "within 3e-10 rad on the paper scenario at 1 kHz, for about half the cost), 0..100000; 0: "
+     "adaptive. Default: 0"},
     {"model-error", "F",
      "Each mass, inertia, length and viscous friction of the controller's model is the plant's "
      "times 1 + U(-F, F), independently per link (lengths move the centre of mass and the tendon "
@@ -321,6 +325,13 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   if (const auto* v = get("atol")) {
     out.atol = parseNumber("atol", *v);
     checkDomain("atol", *out.atol, Domain::positive, "");
+  }
+  if (const auto* v = get("erk-steps")) {
+    out.erk_fixed_steps = parseWhole<int>("erk-steps", *v, 0, 100000);
+    if (out.integrator != sim::Integrator::erk) {
+      fail("erk-steps", std::string("does not apply to --integrator ") + integratorName(out.integrator) +
+                            " (only to erk)");
+    }
   }
   DrawRanges& r = out.ranges;
   if (const auto* v = get("model-error")) {

@@ -35,6 +35,7 @@ struct SweepOptions {
   fingersmc::sim::Integrator integrator = fingersmc::sim::Integrator::cvode;
   std::optional<double> rtol;  ///< empty: the simulator's default
   std::optional<double> atol;  ///< empty: the simulator's default
+  int erk_fixed_steps = 0;     ///< --erk-steps: fixed ERK steps per sample (0: adaptive)
   bool fault_enabled = true;
   DrawRanges ranges{};
   /// The paper's error bounds (section 4): MCP 0.1 deg, PIP and DIP 0.8 deg.

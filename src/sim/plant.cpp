@@ -51,6 +51,15 @@ ValidationReport PlantOptions::validate(const PlantOptions& o) {
   if (!std::isfinite(o.atol) || !(o.atol > 0.0)) r.add("atol", -1, "must be positive and finite", o.atol);
   if (o.max_steps_per_sample < 1)
     r.add("max_steps_per_sample", -1, "must be at least 1", static_cast<double>(o.max_steps_per_sample));
+  if (o.erk_fixed_steps_per_sample < 0 || o.erk_fixed_steps_per_sample > 100000)
+    r.add("erk_fixed_steps_per_sample", -1, "must be between 0 (adaptive) and 100000",
+          static_cast<double>(o.erk_fixed_steps_per_sample));
+  if (o.erk_fixed_steps_per_sample > o.max_steps_per_sample)
+    r.add("erk_fixed_steps_per_sample", -1, "must not exceed max_steps_per_sample",
+          static_cast<double>(o.erk_fixed_steps_per_sample));
+  if (o.erk_fixed_steps_per_sample > 0 && o.integrator != Integrator::erk)
+    r.add("erk_fixed_steps_per_sample", -1, "applies to the erk integrator only",
+          static_cast<double>(o.erk_fixed_steps_per_sample));
   if (!std::isfinite(o.fault.mu_Nm) || o.fault.mu_Nm < 0.0)
     r.add("fault.mu_Nm", -1, "must be finite and not negative", o.fault.mu_Nm);
   if (!std::isfinite(o.fault.time_s)) r.add("fault.time_s", -1, "must be finite", o.fault.time_s);
@@ -106,6 +115,7 @@ struct Plant::Impl {
   double slide_sign = 1.0;  // sign of th2' while sliding (exact model)
   bool cold = true;         // no step-size hint yet
   double step_hint = 0.0;
+  double dt_sample = 0.0;  // length of the current sample interval
   SolverStats stats{};
   std::string last_message;  // SUNDIALS' text of the last error
   std::string last_warning;  // and of the last warning
@@ -411,7 +421,15 @@ struct Plant::Impl {
         roots_installed = nroots;
       }
       if (nroots > 0) check(ERKStepSetRootDirection(erk, dir), "ERKStepSetRootDirection");
-      check(ERKStepSetInitStep(erk, hint), "ERKStepSetInitStep");
+      if (opt.erk_fixed_steps_per_sample > 0) {
+        // Equal steps that end exactly at t_stop, none longer than dt / N
+        // (the 1e-12 keeps a whole sample at N steps despite rounding).
+        const double h_max = dt_sample / opt.erk_fixed_steps_per_sample;
+        const double n_steps = std::max(1.0, std::ceil((t_stop - t) / h_max * (1.0 - 1e-12)));
+        check(ERKStepSetFixedStep(erk, (t_stop - t) / n_steps), "ERKStepSetFixedStep");
+      } else {
+        check(ERKStepSetInitStep(erk, hint), "ERKStepSetInitStep");
+      }
       check(ERKStepSetStopTime(erk, t_stop), "ERKStepSetStopTime");
     }
     ++stats.restarts;
@@ -566,6 +584,7 @@ struct Plant::Impl {
                                   num(t));
     }
     u = input;
+    dt_sample = t_next - t;
     ++stats.samples;
     enterPhaseAtBoundary();  // spec 3: a new u may stick or free the PIP
     long steps = 0;

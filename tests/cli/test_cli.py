@@ -227,7 +227,7 @@ def group_help():
     rc, out, err = run(["--help"], expect=0)
     flags = ["--reference", "--out", "--duration", "--dt", "--lambda", "--gamma", "--filter-tau", "--fault-mu",
              "--fault-time", "--no-fault", "--friction", "--init-ueq", "--model-scale", "--gravity", "--controller",
-             "--integrator", "--rtol", "--atol", "--boundary-layer", "--ctc-kp", "--ctc-kd", "--pid-kp", "--pid-ki",
+             "--integrator", "--rtol", "--atol", "--erk-steps", "--boundary-layer", "--ctc-kp", "--ctc-kd", "--pid-kp", "--pid-ki",
              "--pid-kd", "--pid-integral-limit", "--pid-no-gravity-ff",
              "--config", "--fit-order", "--quiet", "--version", "--help"]
     for f in flags:
@@ -356,6 +356,18 @@ def group_effects(controllers):
     worst = max(abs(c[f"theta_{j}"][k] - b[f"theta_{j}"][k]) for j in (1, 2, 3) for k in range(len(c["t"])))
     check(worst < 1e-6, f"--integrator erk: angles agree with cvode (worst {worst:.3g} rad)")
     check("erk plant" in out, "--integrator erk: the summary names it")
+    # --erk-steps 8: fixed steps, 8 per sample (a few more where the fault's
+    # onset and the 2 stick/slip events cut a sample), angles as cvode's
+    # (1e-6 rad, as above; the plant test checks 1e-9 against a tight run).
+    d = fresh_dir("eff_erk_fixed")
+    rc, out, _ = run(["--integrator", "erk", "--erk-steps", "8"], cwd=d, expect=0)
+    if rc == 0:
+        c = read_trace(os.path.join(d, "finger_sim.csv"))[2]
+        worst = max(abs(c[f"theta_{j}"][k] - b[f"theta_{j}"][k]) for j in (1, 2, 3) for k in range(len(c["t"])))
+        check(worst < 1e-6, f"--erk-steps 8: angles agree with cvode (worst {worst:.3g} rad)")
+        n = int(next(ln for ln in out.splitlines() if ln.startswith("solver:")).split()[1])
+        check(8 * 960 <= n <= 8 * 960 + 40, f"--erk-steps 8: 8 steps per sample ({n} steps for 960 samples)")
+        check("8 fixed steps per sample" in out, "--erk-steps 8: the summary says so")
     # --rtol / --atol reach the integrator: looser tolerance, fewer steps.
     def steps(args):
         _, out, _ = run(list(args) + ["--out", os.path.join(fresh_dir("eff_tol"), "t.csv")], expect=0)
@@ -595,6 +607,9 @@ def group_errors():
         (["--atol", "-1"], "--atol: must be positive"),
         (["--fit-order", "11"], "--fit-order: must be between 0 and 10"),
         (["--fit-order", "two"], "--fit-order: expected a whole number"),
+        (["--erk-steps", "8"], "--erk-steps: does not apply to --integrator cvode (only to erk)"),
+        (["--integrator", "erk", "--erk-steps", "-1"], "--erk-steps: must be between 0 and 100000"),
+        (["--integrator", "erk", "--erk-steps", "2.5"], "--erk-steps: expected a whole number"),
         (["--bogus"], "not expected: --bogus"),
         (["stray"], "not expected: stray"),
         (["--reference", "missing.csv"], "missing.csv"),

@@ -129,6 +129,10 @@ def finger_sim_cases():
         ("pid-kd", "pid"): ["-1e-9", "inf", "abc"],
         ("pid-integral-limit", "pid"): ["-1", "nan", "inf"],
     }
+    for v in ["-1", "100001", "1.5", "nan", "abc", ""]:
+        c.append(("--integrator erk --erk-steps %r" % v, "sim", ["--integrator", "erk", "--erk-steps", v],
+                  r"^--erk-steps\b"))
+    c.append(("--erk-steps with cvode", "sim", ["--erk-steps", "8"], r"^--erk-steps: does not apply"))
     for (flag, kind), values in baseline.items():
         for v in values:
             c.append(("--controller %s --%s %r" % (kind, flag, v), "sim", ["--controller", kind, "--%s" % flag, v],
@@ -243,6 +247,10 @@ def finger_sweep_cases():
     for flag, values in numeric.items():
         for v in values:
             c.append(("sweep --%s %r" % (flag, v), "sweep", ["--%s" % flag, v], r"^--%s\b" % re.escape(flag)))
+    for v in ["-1", "100001", "1.5", "nan", "abc", ""]:
+        c.append(("sweep --integrator erk --erk-steps %r" % v, "sweep",
+                  ["--integrator", "erk", "--erk-steps", v], r"^--erk-steps\b"))
+    c.append(("sweep --erk-steps with cvode", "sweep", ["--erk-steps", "8"], r"^--erk-steps: does not apply"))
     for flag in ["controller", "integrator"]:
         c.append(("sweep --%s bogus" % flag, "sweep", ["--%s" % flag, "bogus"], r"^--%s: expected one of" % flag))
     c.append(("sweep absurd size: dt 1e-12", "sweep", ["--dt", "1e-12"], r"^--dt: .*samples per run.*limit"))

@@ -82,6 +82,18 @@ struct PlantOptions {
   /// the initial step (instead of ARKODE's estimate). Default true: 9.4
   /// instead of 13.8 steps per sample at rtol 1e-8.
   bool erk_step_hint = true;
+  /// ERK only: take N fixed, equal Dormand-Prince steps per sample
+  /// interval instead of adaptive ones (a segment cut short by a stick/slip
+  /// event or the fault's onset gets ceil(N * length / dt) equal steps, so
+  /// every step ends exactly on the sample). 0 (default): adaptive, with
+  /// rtol and atol. There is no error control with N > 0: choose N by
+  /// comparing with an adaptive run. On the paper scenario at 1 kHz, N = 8
+  /// stays within 3e-10 rad of a run at rtol 1e-12 for about half the cost
+  /// of adaptive ERK at rtol 1e-8 (docs/performance.md); the fast viscous
+  /// mode (about -3600 1/s) bounds the useful N from below (N = 2: 2e-6
+  /// rad, N = 1: unstable in effect). Root finding still locates the
+  /// stick/slip events.
+  int erk_fixed_steps_per_sample = 0;
   /// CVODE: the same hint. Default false: CVODE restarts at order 1, and
   /// the hint raised nonlinear failures (2 to 1231) and right-hand sides
   /// per sample (46 to 54) on the paper scenario.
