@@ -15,7 +15,7 @@ using Mat = fingersmc::JointMatrix<double>;
 using Vec = fingersmc::JointVector<double>;
 }  // namespace
 
-TEST_CASE("LDL^T solve and inverse equal Eigen's LU on SPD matrices") {
+TEST_CASE("LDL^T and adjugate solves and the inverse equal Eigen's LU on SPD matrices") {
   std::mt19937 rng(99u);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const fingersmc::Model<double> model;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Solving with a 3x3 symmetric positive definite matrix (the mass matrix)
-// by an unrolled LDL^T factorization: no pivoting is needed for SPD, no
-// heap, and about a third of the work of a general 3x3 LU.
+// Solving with a 3x3 symmetric positive definite matrix (the mass matrix):
+// an unrolled LDL^T factorization (no pivoting is needed for SPD, no heap;
+// it tells whether M is positive definite and serves repeated solves), and
+// a one-shot solve by the adjugate with a single division.
 #pragma once
 
 #include "fingersmc/types.hpp"
@@ -48,11 +49,29 @@ struct Ldlt3 {
   }
 };
 
-/// x = M^-1 b for a 3x3 SPD matrix M.
+/// x = M^-1 b for a 3x3 SPD matrix M, by the adjugate: x = adj(M) b / det M
+/// (only the lower triangle is read). Its six 2x2 cofactors are independent
+/// products, so the one division is the only long latency on the path,
+/// where LDL^T chains three dependent divisions (pivot, l32, x3): the
+/// forward dynamics got 4 % (double) to 15-22 % (float) faster
+/// (docs/performance.md). For an SPD M of condition ~1e4 (the finger's
+/// mass matrix) its error is that of LDL^T: within 1e-11 of an LU solve
+/// (tests/test_core_spd_solve.cpp), 2.2e-15 against 2.4e-15 relative to a
+/// long-double reference. The caller ensures M is SPD (Ldlt3::positive()).
 template <class Scalar>
 JointVector<Scalar> solveSpd3(const JointMatrix<Scalar>& M,
                               const NonDeduced<JointVector<Scalar>>& b) noexcept {
-  return Ldlt3<Scalar>(M).solve(b);
+  const Scalar a = M(0, 0), p = M(1, 0), q = M(2, 0), d = M(1, 1), e = M(2, 1), f = M(2, 2);
+  const Scalar c11 = d * f - e * e;
+  const Scalar c12 = q * e - p * f;
+  const Scalar c13 = p * e - q * d;
+  const Scalar c22 = a * f - q * q;
+  const Scalar c23 = p * q - a * e;
+  const Scalar c33 = a * d - p * p;
+  const Scalar inv_det = Scalar(1) / (a * c11 + p * c12 + q * c13);
+  return JointVector<Scalar>((c11 * b(0) + c12 * b(1) + c13 * b(2)) * inv_det,
+                             (c12 * b(0) + c22 * b(1) + c23 * b(2)) * inv_det,
+                             (c13 * b(0) + c23 * b(1) + c33 * b(2)) * inv_det);
 }
 
 }  // namespace fingersmc
