@@ -83,8 +83,7 @@ double maxError(const std::vector<JointVector<double>>& a, const std::vector<Joi
 
 /// Times runScenario (the rows go to a sink that keeps nothing: the loop's
 /// own cost) and reports its counters.
-void BM_closedLoop(benchmark::State& st, Integrator integrator, double rtol, double dt_s,
-                   int fixed_steps = 0) {
+void BM_closedLoop(benchmark::State& st, Integrator integrator, double rtol, double dt_s, int fixed_steps) {
   const sim::ScenarioOptions o = scenario(integrator, rtol, dt_s, fixed_steps);
   double max_err = 0;
   try {

@@ -103,8 +103,7 @@ const Key kKeys[] = {
     {"quiet", "", "Print no summary (errors still go to stderr)"},
 };
 
-constexpr int kFitMaxOrder = 10;      // PolynomialReference<double>::kMaxOrder
-constexpr int kMaxErkSteps = 100000;  // sim::PlantOptions::validate()
+constexpr int kFitMaxOrder = 10;  // PolynomialReference<double>::kMaxOrder
 
 /// Where a raw value came from, for the error message.
 struct Source {
@@ -588,7 +587,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   if (const RawValue* r = get("atol")) out.atol = parsePositive(*r);
   if (const RawValue* r = get("fit-order")) out.fit_order = parseWholeNumber(*r, 0, kFitMaxOrder);
   if (const RawValue* r = get("erk-steps")) {
-    out.erk_fixed_steps = parseWholeNumber(*r, 0, kMaxErkSteps);
+    out.erk_fixed_steps = parseWholeNumber(*r, 0, fingersmc::sim::kMaxErkFixedStepsPerSample);
     if (out.integrator != IntegratorKind::erk) {
       fail(r->source,
            std::string("does not apply to --integrator ") + toString(out.integrator) + " (only to erk)");

@@ -327,7 +327,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     checkDomain("atol", *out.atol, Domain::positive, "");
   }
   if (const auto* v = get("erk-steps")) {
-    out.erk_fixed_steps = parseWhole<int>("erk-steps", *v, 0, 100000);
+    out.erk_fixed_steps = parseWhole<int>("erk-steps", *v, 0, sim::kMaxErkFixedStepsPerSample);
     if (out.integrator != sim::Integrator::erk) {
       fail("erk-steps", std::string("does not apply to --integrator ") + integratorName(out.integrator) +
                             " (only to erk)");

@@ -51,7 +51,9 @@ ValidationReport PlantOptions::validate(const PlantOptions& o) {
   if (!std::isfinite(o.atol) || !(o.atol > 0.0)) r.add("atol", -1, "must be positive and finite", o.atol);
   if (o.max_steps_per_sample < 1)
     r.add("max_steps_per_sample", -1, "must be at least 1", static_cast<double>(o.max_steps_per_sample));
-  if (o.erk_fixed_steps_per_sample < 0 || o.erk_fixed_steps_per_sample > 100000)
+  // The report keeps the message pointer: a literal, checked against the bound.
+  static_assert(kMaxErkFixedStepsPerSample == 100000, "update the message below");
+  if (o.erk_fixed_steps_per_sample < 0 || o.erk_fixed_steps_per_sample > kMaxErkFixedStepsPerSample)
     r.add("erk_fixed_steps_per_sample", -1, "must be between 0 (adaptive) and 100000",
           static_cast<double>(o.erk_fixed_steps_per_sample));
   if (o.erk_fixed_steps_per_sample > o.max_steps_per_sample)

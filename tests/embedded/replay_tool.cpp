@@ -398,7 +398,7 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
     std::printf("  budget: mean of step() + allocation <= %.0f  %s\n", max_mean_instructions,
                 verdict(tendons.mean <= max_mean_instructions));
   }
-  // Stack: the deepest the probes wrote below their caller over the run
+  // Stack: the deepest the steps wrote below their caller over the run
   // (painted stack, firmware/replay_main.cpp). The budget keeps room for a
   // firmware's own frames and interrupts within a few KiB of stack; it
   // fails when the control path starts to put large objects on the stack.

@@ -56,6 +56,9 @@ struct FaultOptions {
   double tanh_rate_scale_rad_s = 0.01;
 };
 
+/// The largest PlantOptions::erk_fixed_steps_per_sample accepted.
+inline constexpr int kMaxErkFixedStepsPerSample = 100000;
+
 /// Options of the plant simulator.
 struct PlantOptions {
   /// Physical parameters of the simulated finger (spec 2). Default Table 1.
@@ -90,10 +93,10 @@ struct PlantOptions {
   /// comparing with an adaptive run. On the paper scenario at 1 kHz, N = 7
   /// stays within 6.6e-10 rad of a run at rtol 1e-12 at 0.56x the CPU time
   /// of adaptive ERK at rtol 1e-8, N = 8 within 3.1e-10 rad at 0.70x
-  /// (docs/performance.md); the fast viscous
-  /// mode (about -3600 1/s) bounds the useful N from below (N = 2: 2e-6
-  /// rad, N = 1: unstable in effect). Root finding still locates the
-  /// stick/slip events.
+  /// (docs/performance.md); the fast viscous mode (about -3600 1/s) bounds
+  /// the useful N from below (N = 2: 2e-6 rad, N = 1: unstable in effect).
+  /// Root finding still locates the stick/slip events. At most
+  /// kMaxErkFixedStepsPerSample.
   int erk_fixed_steps_per_sample = 0;
   /// CVODE: the same hint. Default false: CVODE restarts at order 1, and
   /// the hint raised nonlinear failures (2 to 1231) and right-hand sides

@@ -141,16 +141,16 @@ int main() {
     // Each pair of SysTick reads encloses one call; painting and scanning
     // the stack happen outside them (no interrupt is enabled).
     board_stack_paint(kStackPaintBytes);
-    const std::uint32_t t2 = board_systick_now();
+    const std::uint32_t c0 = board_systick_now();
     const fingersmc_status status_c = fingersmc_smc_f_step_tendons(&c_controller, &xc, &rc, u_c, &f_c);
-    const std::uint32_t t3 = board_systick_now();
+    const std::uint32_t c1 = board_systick_now();
     const std::uint32_t used_c = board_stack_used(kStackPaintBytes);
     board_stack_paint(kStackPaintBytes);
     const std::uint32_t t0 = board_systick_now();
     stepAlone(x, r, u_alone);
     const std::uint32_t t1 = board_systick_now();
     stepTendons(x, r, u, f);
-    const std::uint32_t t1b = board_systick_now();
+    const std::uint32_t t2 = board_systick_now();
     const std::uint32_t used_cpp = board_stack_used(kStackPaintBytes);
     if (used_c > stack_c) stack_c = used_c;
     if (used_cpp > stack_cpp) stack_cpp = used_cpp;
@@ -170,8 +170,8 @@ int main() {
     putHex(ok ? 0u : 1u);
     putHex(with_tendons.fault() || alone.fault() ? 1u : 0u);
     putHex(board_systick_elapsed(t0, t1));
-    putHex(board_systick_elapsed(t1, t1b));
-    putHex(board_systick_elapsed(t2, t3));
+    putHex(board_systick_elapsed(t1, t2));
+    putHex(board_systick_elapsed(c0, c1));
     for (int i = 0; i < 4; ++i) putHex(0u);
     endLine();
   }
