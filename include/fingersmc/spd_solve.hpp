@@ -55,9 +55,11 @@ struct Ldlt3 {
 /// where LDL^T chains three dependent divisions (pivot, l32, x3): the
 /// forward dynamics got 4 % (double) to 15-22 % (float) faster
 /// (docs/performance.md). For an SPD M of condition ~1e4 (the finger's
-/// mass matrix) its error is that of LDL^T: within 1e-11 of an LU solve
-/// (tests/test_core_spd_solve.cpp), 2.2e-15 against 2.4e-15 relative to a
-/// long-double reference. The caller ensures M is SPD (Ldlt3::positive()).
+/// mass matrix) its error is of the order of LDL^T's: within 1e-11 of an LU
+/// solve (tests/test_core_spd_solve.cpp); over 100,000 mass matrices at
+/// random poses, at most 2.8e-15 relative to a long-double solve, against
+/// 2.0e-15 for LDL^T (docs/performance.md). The caller ensures M is SPD
+/// (Ldlt3::positive()).
 template <class Scalar>
 JointVector<Scalar> solveSpd3(const JointMatrix<Scalar>& M,
                               const NonDeduced<JointVector<Scalar>>& b) noexcept {
