@@ -95,7 +95,7 @@ const Key kKeys[] = {
     {"erk-steps", "N",
      "erk only: N fixed, equal steps per sample instead of adaptive ones (no error control: rtol and "
      "atol are not used; on the paper scenario at 1 kHz, 7 stays within 7e-10 rad of a tight run at "
-     "0.56x the CPU of adaptive erk), 0..100000; 0: adaptive. Default: 0"},
+     "0.56-0.68x the CPU of adaptive erk), 0..100000; 0: adaptive. Default: 0"},
     {"atol", "A", "Absolute tolerance of the integrator [rad, rad/s], > 0. Default: "},
     {"fit-order", "N",
      "Order of the least-squares polynomial fitted to each joint, 0..10. Default: 6 (paper "

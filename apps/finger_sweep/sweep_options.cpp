@@ -57,7 +57,7 @@ const Key kKeys[] = {
     {"atol", "A", "Absolute tolerance of the integrator, > 0. Default: the simulator's (1e-9)"},
     {"erk-steps", "N",
      "erk only: N fixed, equal steps per sample instead of adaptive ones (no error control; on the "
-     "paper scenario at 1 kHz, 7 stays within 7e-10 rad of a tight run at 0.56x the CPU of adaptive "
+     "paper scenario at 1 kHz, 7 stays within 7e-10 rad of a tight run at 0.56-0.68x the CPU of adaptive "
      "erk), 0..100000; 0: adaptive. Default: 0"},
     {"model-error", "F",
      "Each mass, inertia, length and viscous friction of the controller's model is the plant's "

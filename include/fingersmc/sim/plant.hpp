@@ -91,7 +91,7 @@ struct PlantOptions {
   /// every step ends exactly on the sample). 0 (default): adaptive, with
   /// rtol and atol. There is no error control with N > 0: choose N by
   /// comparing with an adaptive run. On the paper scenario at 1 kHz, N = 7
-  /// stays within 6.6e-10 rad of a run at rtol 1e-12 at 0.56x the CPU time
+  /// stays within 6.6e-10 rad of a run at rtol 1e-12 at 0.56-0.68x the CPU time
   /// of adaptive ERK at rtol 1e-8, N = 8 within 3.1e-10 rad at 0.70x
   /// (docs/performance.md); the fast viscous mode (about -3600 1/s) bounds
   /// the useful N from below (N = 2: 2e-6 rad, N = 1: unstable in effect).
