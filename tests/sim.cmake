@@ -10,6 +10,11 @@ if(TARGET fingersmc::sim)
     LIBS fingersmc::sim fingersmc::io
     DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LABELS sim)
+  # The controller registry against the controllers it lists.
+  fingersmc_add_test(test_controller_registry
+    SOURCES test_controller_registry.cpp
+    LIBS fingersmc::sim
+    LABELS sim controller)
   # Counts allocations by interposing glibc's malloc: Linux only, and not
   # with the sanitizers, which replace malloc themselves.
   if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT FINGERSMC_SANITIZE)

@@ -35,7 +35,8 @@ fingersmc::PolynomialReference<double> paperReference() {
 /// optional fault is the tanh model (a smooth right-hand side, so RK4's
 /// order holds).
 std::vector<JointState<double>> rk4Loop(const ScenarioOptions& o, int substeps) {
-  fingersmc::SlidingModeController<double>::Options so = o.smc;
+  fingersmc::SlidingModeController<double>::Options so =
+      std::get<fingersmc::SlidingModeController<double>::Options>(o.controller);
   so.dt_s = o.dt_s;
   so.model = o.plant.params;
   fingersmc::SlidingModeController<double> ctrl(so);

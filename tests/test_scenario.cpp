@@ -149,7 +149,7 @@ TEST_CASE("scenario options are validated field by field, with nested names") {
   o.model_scale = -1.0;
   o.plant.rtol = -1.0;
   o.plant.params.mass_kg(0) = 0.0;
-  o.smc.gamma_per_s(2) = 0.0;
+  std::get<fingersmc::SlidingModeController<double>::Options>(o.controller).gamma_per_s(2) = 0.0;
   o.allocation.pretension_N = -1.0;
   o.measurement.angle_noise_std_rad = -1.0;
   o.reference.half_span_s = 0.0;
@@ -293,28 +293,15 @@ TEST_CASE("the runner drives the selected controller with the scenario's dt, mod
   o.duration_s = 0.6;
   o.dt_s = 0.5e-3;  // not the controllers' default: the runner must put it in
   double worst_max_error_deg = 0;
-  for (ControllerKind k :
-       {ControllerKind::smc, ControllerKind::smc_model, ControllerKind::ctc, ControllerKind::pid}) {
-    o.controller = k;
+  // Every controller of the registry, so that a new one is covered here too.
+  fingersmc::forEachType(fingersmc::ControllerTypes<double>{}, [&](auto tag) {
+    using C = typename decltype(tag)::type;
+    o.controller = typename C::Options{};
     const ScenarioResult r = runScenario(o);
     // Exact replay: the same arithmetic on the same inputs, so 0 up to
     // nothing; 1e-15 N m allows for nothing but a reordering by the compiler.
-    double d = 0;
-    switch (k) {
-      case ControllerKind::smc:
-        d = replayDifference<fingersmc::SlidingModeController<double>>(r, o, o.smc);
-        break;
-      case ControllerKind::smc_model:
-        d = replayDifference<fingersmc::ModelSlidingModeController<double>>(r, o, o.smc_model);
-        break;
-      case ControllerKind::ctc:
-        d = replayDifference<fingersmc::ComputedTorqueController<double>>(r, o, o.ctc);
-        break;
-      case ControllerKind::pid:
-        d = replayDifference<fingersmc::PidController<double>>(r, o, o.pid);
-        break;
-    }
-    INFO("controller " << toString(k));
+    const double d = replayDifference<C>(r, o, std::get<typename C::Options>(o.controller));
+    INFO("controller " << controllerName(o.controller));
     CHECK(d <= 1e-15);
     CHECK(r.controller_faults == 0);
     // Every baseline tracks (stable loop): within 5 deg on every joint.
@@ -325,6 +312,6 @@ TEST_CASE("the runner drives the selected controller with the scenario's dt, mod
     const TraceRow& row = r.rows[100];
     const Vec sigma = 50.0 * (row.theta_ref - row.theta) + (o.reference.evaluate(row.t_s).omega - row.omega);
     CHECK((row.sigma - sigma).norm() <= 1e-9 * (1 + sigma.norm()));
-  }
+  });
   CHECK(worst_max_error_deg > 0.0);
 }

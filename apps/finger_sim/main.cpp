@@ -12,6 +12,8 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "cli_options.hpp"
 #include "cli_text.hpp"
@@ -74,41 +76,38 @@ sim::ScenarioOptions scenarioOf(const CliOptions& c,
   o.duration_s = c.duration_s;
   o.dt_s = c.dt_s;
   o.max_samples = finger_sim::kMaxSamples;
-  o.smc.lambda_per_s = c.lambda_per_s;
-  o.smc.gamma_per_s = c.gamma_per_s;
-  o.smc.filter_tau_s = c.filter_tau_s;
-  o.smc.filter_start = c.init_ueq == finger_sim::FilterStartKind::gravity ? fingersmc::FilterStart::gravity
-                                                                          : fingersmc::FilterStart::zero;
-  // The model-based SMC shares the paper controller's Lambda and Gamma
-  // (the parser refuses these flags for ctc and pid).
-  o.smc_model.lambda_per_s = c.lambda_per_s;
-  o.smc_model.gamma_per_s = c.gamma_per_s;
-  // The baselines' own gains, where given (else their Options' defaults).
-  if (c.boundary_layer_rad_s) o.smc_model.boundary_layer_rad_s = *c.boundary_layer_rad_s;
-  if (c.ctc_kp_per_s2) o.ctc.kp_per_s2 = *c.ctc_kp_per_s2;
-  if (c.ctc_kd_per_s) o.ctc.kd_per_s = *c.ctc_kd_per_s;
-  if (c.pid_kp_Nm_per_rad) o.pid.kp_Nm_per_rad = *c.pid_kp_Nm_per_rad;
-  if (c.pid_ki_Nm_per_rad_s) o.pid.ki_Nm_per_rad_s = *c.pid_ki_Nm_per_rad_s;
-  if (c.pid_kd_Nms_per_rad) o.pid.kd_Nms_per_rad = *c.pid_kd_Nms_per_rad;
-  if (c.pid_integral_limit_Nm) o.pid.integral_limit_Nm = *c.pid_integral_limit_Nm;
-  o.pid.gravity_feedforward = c.pid_gravity_feedforward;
+  o.controller = *sim::controllerOptionsNamed(finger_sim::toString(c.controller));
+  std::visit(
+      [&c](auto& own) {
+        using Options = std::decay_t<decltype(own)>;
+        if constexpr (std::is_same_v<Options, fingersmc::SlidingModeController<double>::Options>) {
+          own.lambda_per_s = c.lambda_per_s;
+          own.gamma_per_s = c.gamma_per_s;
+          own.filter_tau_s = c.filter_tau_s;
+          own.filter_start = c.init_ueq == finger_sim::FilterStartKind::gravity
+                                 ? fingersmc::FilterStart::gravity
+                                 : fingersmc::FilterStart::zero;
+        } else if constexpr (std::is_same_v<Options,
+                                            fingersmc::ModelSlidingModeController<double>::Options>) {
+          // The model-based SMC shares the paper controller's Lambda and Gamma.
+          own.lambda_per_s = c.lambda_per_s;
+          own.gamma_per_s = c.gamma_per_s;
+          if (c.boundary_layer_rad_s) own.boundary_layer_rad_s = *c.boundary_layer_rad_s;
+        } else if constexpr (std::is_same_v<Options, fingersmc::ComputedTorqueController<double>::Options>) {
+          if (c.ctc_kp_per_s2) own.kp_per_s2 = *c.ctc_kp_per_s2;
+          if (c.ctc_kd_per_s) own.kd_per_s = *c.ctc_kd_per_s;
+        } else {
+          if (c.pid_kp_Nm_per_rad) own.kp_Nm_per_rad = *c.pid_kp_Nm_per_rad;
+          if (c.pid_ki_Nm_per_rad_s) own.ki_Nm_per_rad_s = *c.pid_ki_Nm_per_rad_s;
+          if (c.pid_kd_Nms_per_rad) own.kd_Nms_per_rad = *c.pid_kd_Nms_per_rad;
+          if (c.pid_integral_limit_Nm) own.integral_limit_Nm = *c.pid_integral_limit_Nm;
+          own.gravity_feedforward = c.pid_gravity_feedforward;
+        }
+      },
+      o.controller);
   o.model_scale = c.model_scale;
   // The controller's model copies the plant's (spec 7), gravity included.
   o.plant.params.gravity_mps2 = c.gravity_mps2;
-  switch (c.controller) {
-    case finger_sim::ControllerKind::smc:
-      o.controller = sim::ControllerKind::smc;
-      break;
-    case finger_sim::ControllerKind::smc_model:
-      o.controller = sim::ControllerKind::smc_model;
-      break;
-    case finger_sim::ControllerKind::ctc:
-      o.controller = sim::ControllerKind::ctc;
-      break;
-    case finger_sim::ControllerKind::pid:
-      o.controller = sim::ControllerKind::pid;
-      break;
-  }
   o.plant.integrator =
       c.integrator == finger_sim::IntegratorKind::cvode ? sim::Integrator::cvode : sim::Integrator::erk;
   if (c.rtol) o.plant.rtol = *c.rtol;

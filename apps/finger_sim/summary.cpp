@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 namespace finger_sim {
 namespace {
@@ -27,6 +29,37 @@ void row(std::ostream& os, const char* label, const fingersmc::JointVector<doubl
   os << buf;
 }
 
+/// The selected controller's tunable fields, as ControllerTraits lists them.
+void printGains(std::ostream& os, const fingersmc::sim::ControllerOptions& controller) {
+  std::visit(
+      [&os](const auto& own) {
+        using Options = std::decay_t<decltype(own)>;
+        using C = typename fingersmc::ControllerForOptions<Options, fingersmc::ControllerTypes<double>>::type;
+        const char* sep = "";
+        fingersmc::forEachTunable<C>([&](const auto& f) {
+          using Field = std::decay_t<decltype(f)>;
+          os << sep << f.symbol << " ";
+          sep = ", ";
+          if constexpr (std::is_same_v<Field, fingersmc::SwitchField<Options>>) {
+            os << (own.*f.member ? "on" : "off");
+          } else {
+            using T = std::decay_t<decltype(own.*f.member)>;
+            if constexpr (std::is_same_v<T, fingersmc::JointVector<double>>) {
+              os << list3(own.*f.member);
+            } else if constexpr (std::is_same_v<T, double>) {
+              os << fmt("%g", own.*f.member);
+            } else {
+              for (const auto& e : fingersmc::EnumNames<T>::entries) {
+                if (e.value == own.*f.member) os << e.name;
+              }
+            }
+            if (f.unit[0] != '\0') os << " " << f.unit;
+          }
+        });
+      },
+      controller);
+}
+
 }  // namespace
 
 void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim::ScenarioResult& result,
@@ -45,25 +78,7 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
      << c.fit_order << " fit, RMS residual " << list3(facts.fit_rms_residual_rad * kRadToDeg, "%.3f")
      << " deg\n";
   os << "  gains      ";
-  switch (c.controller) {
-    case ControllerKind::smc:
-      os << "lambda " << list3(c.lambda_per_s) << " 1/s, gamma " << list3(c.gamma_per_s) << " 1/s, T "
-         << fmt("%g", c.filter_tau_s) << " s, filter start " << toString(c.init_ueq);
-      break;
-    case ControllerKind::smc_model:
-      os << "lambda " << list3(o.smc_model.lambda_per_s) << " 1/s, gamma " << list3(o.smc_model.gamma_per_s)
-         << " 1/s, boundary layer " << list3(o.smc_model.boundary_layer_rad_s) << " rad/s";
-      break;
-    case ControllerKind::ctc:
-      os << "Kp " << list3(o.ctc.kp_per_s2) << " 1/s^2, Kd " << list3(o.ctc.kd_per_s) << " 1/s";
-      break;
-    case ControllerKind::pid:
-      os << "Kp " << list3(o.pid.kp_Nm_per_rad) << " N m/rad, Ki " << list3(o.pid.ki_Nm_per_rad_s)
-         << " N m/(rad s), Kd " << list3(o.pid.kd_Nms_per_rad) << " N m s/rad, I_max "
-         << list3(o.pid.integral_limit_Nm) << " N m, gravity feed-forward "
-         << (o.pid.gravity_feedforward ? "on" : "off");
-      break;
-  }
+  printGains(os, o.controller);
   os << ", model scale " << fmt("%g", c.model_scale) << "\n";
   const std::string accuracy =
       o.plant.erk_fixed_steps_per_sample > 0

@@ -54,7 +54,7 @@ void validateScenarios(const SweepOptions& options, const fingersmc::PolynomialR
     if (!report.ok()) {
       const std::string field = report[0].field;
       if (field == "controller") {
-        throw UsageError(std::string("--controller: ") + sim::toString(options.controller) + ": " +
+        throw UsageError(std::string("--controller: ") + sim::controllerName(options.controller) + ": " +
                          report[0].problem);
       }
       throw UsageError("the scenario does not validate: " + sim::describe(report));
@@ -84,8 +84,8 @@ void printSummary(const SweepOptions& o, const std::vector<SweepRow>& rows, doub
   }
   const double n = static_cast<double>(rows.size());
   std::printf("finger_sweep: %zu runs of %s (%s, %d threads) in %.2f s (%.1f runs/s)\n", rows.size(),
-              sim::toString(o.controller), finger_sweep::integratorName(o.integrator), o.threads, wall_s,
-              n / wall_s);
+              sim::controllerName(o.controller), finger_sweep::integratorName(o.integrator), o.threads,
+              wall_s, n / wall_s);
   std::printf("  within the bounds (%g, %g, %g deg): %ld of %zu (%.1f %%); runs that failed: %ld\n",
               o.bounds_deg(0), o.bounds_deg(1), o.bounds_deg(2), within, rows.size(),
               100.0 * static_cast<double>(within) / n, failed);

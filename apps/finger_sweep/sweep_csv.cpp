@@ -67,12 +67,12 @@ std::string csvHeader() {
   return s;
 }
 
-std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controller) {
+std::string csvRow(const SweepRow& row, const fingersmc::sim::ControllerOptions& controller) {
   std::string s;
   s.reserve(640);
   putInt(s, row.run);
   putInt(s, row.draw.run_seed);
-  s += fingersmc::sim::toString(controller);
+  s += fingersmc::sim::controllerName(controller);
   s += ',';
   put3(s, row.draw.mass_scale);
   put3(s, row.draw.inertia_scale);

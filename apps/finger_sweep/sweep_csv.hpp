@@ -16,7 +16,7 @@ namespace finger_sweep {
 std::string csvHeader();
 
 /// One run as a CSV row (no newline).
-std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controller);
+std::string csvRow(const SweepRow& row, const fingersmc::sim::ControllerOptions& controller);
 
 /// A file written to a temporary name next to its destination and renamed
 /// there by commit(): a failed or interrupted sweep leaves no partial file

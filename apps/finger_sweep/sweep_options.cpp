@@ -306,12 +306,14 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     checkDomain("dt", out.dt_s, Domain::positive, "");
   }
   if (const auto* v = get("controller")) {
-    static const std::pair<const char*, sim::ControllerKind> c[] = {
-        {"smc", sim::ControllerKind::smc},
-        {"smc-model", sim::ControllerKind::smc_model},
-        {"ctc", sim::ControllerKind::ctc},
-        {"pid", sim::ControllerKind::pid}};
-    out.controller = parseChoice("controller", *v, c);
+    const std::string t = cli::trimmed(*v);
+    const auto named = sim::controllerOptionsNamed(t);
+    if (!named) {
+      std::string names;
+      for (const std::string& n : sim::controllerNames()) names += (names.empty() ? "" : ", ") + n;
+      fail("controller", "expected one of " + names + " (got " + cli::quoted(t) + ")");
+    }
+    out.controller = *named;
   }
   if (const auto* v = get("integrator")) {
     static const std::pair<const char*, sim::Integrator> c[] = {{"cvode", sim::Integrator::cvode},

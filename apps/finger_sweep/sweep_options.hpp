@@ -28,10 +28,10 @@ struct SweepOptions {
   std::uint64_t seed = 1;  ///< sweep seed; run i draws from runSeed(seed, i)
   int threads = 1;         ///< worker threads (default: hardware_concurrency)
   std::string out_path = "finger_sweep.csv";
-  std::string reference_path;  ///< resolved: --reference or the shipped data
-  double duration_s = 0.96;    ///< spec 7
-  double dt_s = 0.001;         ///< spec 7
-  fingersmc::sim::ControllerKind controller = fingersmc::sim::ControllerKind::smc;
+  std::string reference_path;                      ///< resolved: --reference or the shipped data
+  double duration_s = 0.96;                        ///< spec 7
+  double dt_s = 0.001;                             ///< spec 7
+  fingersmc::sim::ControllerOptions controller{};  ///< the controller and its (default) options
   fingersmc::sim::Integrator integrator = fingersmc::sim::Integrator::cvode;
   std::optional<double> rtol;  ///< empty: the simulator's default
   std::optional<double> atol;  ///< empty: the simulator's default

@@ -48,10 +48,7 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   model.viscous_Nms = model.viscous_Nms.cwiseProduct(draw.viscous_scale);
   o.controller_model_from_plant = false;
   o.model_scale = 1.0;
-  o.smc.model = model;  // only the selected controller's model is used
-  o.smc_model.model = model;
-  o.ctc.model = model;
-  o.pid.model = model;
+  std::visit([&model](auto& own) { own.model = model; }, o.controller);
 
   o.measurement.angle_noise_std_rad = draw.angle_noise_std_rad;
   o.measurement.rate_noise_std_rad_s = draw.rate_noise_std_rad_s;

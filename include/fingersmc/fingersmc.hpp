@@ -5,6 +5,7 @@
 #pragma once
 
 #include "fingersmc/computed_torque.hpp"
+#include "fingersmc/controllers.hpp"
 #include "fingersmc/dynamics.hpp"
 #include "fingersmc/filter.hpp"
 #include "fingersmc/kinematics.hpp"

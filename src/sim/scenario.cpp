@@ -14,18 +14,29 @@
 
 namespace fingersmc::sim {
 
-const char* toString(ControllerKind k) noexcept {
-  switch (k) {
-    case ControllerKind::smc:
-      return "smc";
-    case ControllerKind::smc_model:
-      return "smc-model";
-    case ControllerKind::ctc:
-      return "ctc";
-    case ControllerKind::pid:
-      return "pid";
-  }
-  return "unknown";
+const char* controllerName(const ControllerOptions& o) noexcept {
+  return std::visit(
+      [](const auto& own) {
+        using C = typename ControllerForOptions<std::decay_t<decltype(own)>, ControllerTypes<double>>::type;
+        return ControllerTraits<C>::kName;
+      },
+      o);
+}
+
+std::optional<ControllerOptions> controllerOptionsNamed(std::string_view name) {
+  std::optional<ControllerOptions> found;
+  forEachType(ControllerTypes<double>{}, [&](auto tag) {
+    using C = typename decltype(tag)::type;
+    if (!found && name == ControllerTraits<C>::kName) found.emplace(std::in_place_type<typename C::Options>);
+  });
+  return found;
+}
+
+std::vector<std::string> controllerNames() {
+  std::vector<std::string> names;
+  forEachType(ControllerTypes<double>{},
+              [&](auto tag) { names.emplace_back(ControllerTraits<typename decltype(tag)::type>::kName); });
+  return names;
 }
 
 namespace {
@@ -71,24 +82,28 @@ void validateReference(ValidationReport& r, const PolynomialReference<double>& r
   }
 }
 
+template <class List>
+struct VariantOf;
+template <class... C>
+struct VariantOf<TypeList<C...>> {
+  using type = std::variant<C...>;
+};
+
 /// The controllers a run can hold; std::visit dispatches without virtual
 /// calls (no virtual function on the control path).
-using AnyController = std::variant<SlidingModeController<double>, ModelSlidingModeController<double>,
-                                   ComputedTorqueController<double>, PidController<double>>;
+using AnyController = VariantOf<ControllerTypes<double>>::type;
+
+/// The controller whose options `Options` are.
+template <class Options>
+using ControllerOf = typename ControllerForOptions<Options, ControllerTypes<double>>::type;
 
 AnyController makeController(const ScenarioOptions& o) {
-  switch (o.controller) {
-    case ControllerKind::smc:
-      return AnyController(std::in_place_type<SlidingModeController<double>>, effectiveOptions(o, o.smc));
-    case ControllerKind::smc_model:
-      return AnyController(std::in_place_type<ModelSlidingModeController<double>>,
-                           effectiveOptions(o, o.smc_model));
-    case ControllerKind::ctc:
-      return AnyController(std::in_place_type<ComputedTorqueController<double>>, effectiveOptions(o, o.ctc));
-    case ControllerKind::pid:
-      return AnyController(std::in_place_type<PidController<double>>, effectiveOptions(o, o.pid));
-  }
-  throw std::invalid_argument("controller: unknown kind");
+  return std::visit(
+      [&](const auto& own) {
+        using C = ControllerOf<std::decay_t<decltype(own)>>;
+        return AnyController(std::in_place_type<C>, effectiveOptions(o, own));
+      },
+      o.controller);
 }
 
 /// Validates the selected controller's effective options under `prefix`;
@@ -96,23 +111,16 @@ AnyController makeController(const ScenarioOptions& o) {
 /// under their own names already.
 template <class Controller>
 void validateController(ValidationReport& r, const ScenarioOptions& o,
-                        const typename Controller::Options& own, const char* prefix, bool dt_ok) {
+                        const typename Controller::Options& own, bool dt_ok) {
   typename Controller::Options c = own;
   c.dt_s = dt_ok ? o.dt_s : 1e-3;
   c.allocation = AllocationOptions<double>{};
   const bool model_reported = o.controller_model_from_plant && !fingersmc::validate(o.plant.params).ok();
   const bool scale_ok = std::isfinite(o.model_scale) && o.model_scale > 0.0;
   c.model = model_reported || !scale_ok ? Params<double>{} : controllerModel(o, own.model);
-  appendPrefixed(r, Controller::validate(c), prefix);
+  const std::string prefix = std::string(ControllerTraits<Controller>::kField) + ".";
+  appendPrefixed(r, Controller::validate(c), prefix.c_str());
 }
-
-/// Controllers whose sigma() is the sliding variable of spec 5.
-template <class C>
-struct HasSlidingVariable : std::false_type {};
-template <>
-struct HasSlidingVariable<SlidingModeController<double>> : std::true_type {};
-template <>
-struct HasSlidingVariable<ModelSlidingModeController<double>> : std::true_type {};
 
 }  // namespace
 
@@ -139,23 +147,11 @@ ValidationReport ScenarioOptions::validate(const ScenarioOptions& o) {
   appendPrefixed(r, plant, "plant.");
   appendPrefixed(r, fingersmc::validate(o.allocation), "allocation.");
   appendPrefixed(r, MeasurementOptions::validate(o.measurement), "measurement.");
-  switch (o.controller) {
-    case ControllerKind::smc:
-      validateController<SlidingModeController<double>>(r, o, o.smc, "smc.", dt_ok);
-      break;
-    case ControllerKind::smc_model:
-      validateController<ModelSlidingModeController<double>>(r, o, o.smc_model, "smc_model.", dt_ok);
-      break;
-    case ControllerKind::ctc:
-      validateController<ComputedTorqueController<double>>(r, o, o.ctc, "ctc.", dt_ok);
-      break;
-    case ControllerKind::pid:
-      validateController<PidController<double>>(r, o, o.pid, "pid.", dt_ok);
-      break;
-    default:
-      r.add("controller", -1, "is not a known controller kind",
-            static_cast<double>(static_cast<int>(o.controller)));
-  }
+  std::visit(
+      [&](const auto& own) {
+        validateController<ControllerOf<std::decay_t<decltype(own)>>>(r, o, own, dt_ok);
+      },
+      o.controller);
   return r;
 }
 
@@ -191,6 +187,7 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
   }
   plant.reset(x0, 0.0);
 
+  const JointVector<double> comparison_lambda = SlidingModeController<double>::Options{}.lambda_per_s;
   ScenarioResult result;
   const auto wall_start = std::chrono::steady_clock::now();
   TraceRow row;
@@ -205,11 +202,11 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
           using C = std::decay_t<decltype(c)>;
           if (k == 0) c.reset(seen.theta);
           u = c.step(seen, ref, row.forces);
-          if constexpr (HasSlidingVariable<C>::value) {
+          if constexpr (ControllerTraits<C>::kHasSlidingVariable) {
             row.sigma = c.sigma();
           } else {
-            // No sliding variable: spec 5's sigma with the SMC's slopes, for comparison.
-            row.sigma = o.smc.lambda_per_s.cwiseProduct(ref.theta - seen.theta) + (ref.omega - seen.omega);
+            // No sliding variable: spec 5's sigma with the paper's slopes, for comparison.
+            row.sigma = comparison_lambda.cwiseProduct(ref.theta - seen.theta) + (ref.omega - seen.omega);
           }
           row.u_eq_hat = c.uEqHat();
           if (c.status() == Status::clipped || c.allocationStatus() == Status::clipped)

@@ -6,29 +6,40 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
-#include "fingersmc/computed_torque.hpp"
-#include "fingersmc/model_sliding_mode.hpp"
-#include "fingersmc/pid.hpp"
+#include "fingersmc/controllers.hpp"
 #include "fingersmc/reference.hpp"
 #include "fingersmc/sim/measurement.hpp"
 #include "fingersmc/sim/plant.hpp"
-#include "fingersmc/sliding_mode.hpp"
 #include "fingersmc/tendons.hpp"
 
 namespace fingersmc::sim {
 
-/// The controller in the loop.
-enum class ControllerKind : std::uint8_t {
-  smc,        ///< the paper's sliding-mode controller (sliding_mode.hpp), default
-  smc_model,  ///< sliding mode with a model-based equivalent control (model_sliding_mode.hpp)
-  ctc,        ///< computed torque (computed_torque.hpp)
-  pid,        ///< independent-joint PID (pid.hpp)
+/// The options of any controller of the library (ControllerTypes in
+/// controllers.hpp): the one a scenario holds is the one it runs.
+template <class List>
+struct OptionsVariantOf;
+template <class... C>
+struct OptionsVariantOf<TypeList<C...>> {
+  using type = std::variant<typename C::Options...>;
 };
+using ControllerOptions = typename OptionsVariantOf<ControllerTypes<double>>::type;
 
-/// "smc", "smc-model", "ctc", "pid" (the CLI's spelling).
-const char* toString(ControllerKind k) noexcept;
+/// The command-line name of the controller whose options `o` holds
+/// ("smc", "smc-model", "ctc", "pid": ControllerTraits::kName).
+const char* controllerName(const ControllerOptions& o) noexcept;
+
+/// The default options of the controller named `name`, or nothing when no
+/// controller has that name.
+std::optional<ControllerOptions> controllerOptionsNamed(std::string_view name);
+
+/// The names of every controller, in ControllerTypes order.
+std::vector<std::string> controllerNames();
 
 /// One closed-loop run.
 struct ScenarioOptions {
@@ -41,23 +52,16 @@ struct ScenarioOptions {
   double duration_s = 0.96;
   /// Sampling time [s]; it overrides the controllers' own dt_s. Default 1e-3.
   double dt_s = 1e-3;
-  /// Controller in the loop. Default the paper's SMC.
-  ControllerKind controller = ControllerKind::smc;
-  /// Options of the paper's SMC. For this and the three baselines below,
-  /// the runner replaces dt_s by the scenario's dt_s, the model by the
-  /// controller model (see controller_model_from_plant) and the
-  /// allocation by the scenario's allocation; only the selected
-  /// controller's options are used and validated.
-  SlidingModeController<double>::Options smc{};
-  /// Options of the model-based SMC (ControllerKind::smc_model).
-  ModelSlidingModeController<double>::Options smc_model{};
-  /// Options of computed torque (ControllerKind::ctc).
-  ComputedTorqueController<double>::Options ctc{};
-  /// Options of the PID (ControllerKind::pid).
-  PidController<double>::Options pid{};
+  /// The controller in the loop and its options: the options of one of
+  /// ControllerTypes (e.g. `PidController<double>::Options{}` selects the
+  /// PID). Default: the paper's SMC with its defaults. The runner replaces
+  /// their dt_s by the scenario's dt_s, the model by the controller model
+  /// (see controller_model_from_plant) and the allocation by the
+  /// scenario's allocation.
+  ControllerOptions controller{};
   /// The controller's model is a copy of plant.params (spec 7: "controller
   /// model equal to the plant's") when true (default); when false, the
-  /// selected controller's own Options::model is used. Either way it is
+  /// controller's own Options::model is used. Either way it is
   /// then scaled by model_scale.
   bool controller_model_from_plant = true;
   /// K: the controller model's masses and inertias are multiplied by K
@@ -85,8 +89,8 @@ struct ScenarioOptions {
   /// Reports each bad field by name: "duration_s", "dt_s", "model_scale",
   /// "reference.order", ..., and the nested options prefixed ("plant.rtol",
   /// "plant.params.mass_kg", "smc.gamma_per_s", "allocation.pretension_N",
-  /// "measurement.angle_noise_std_rad"; the selected controller's under
-  /// "smc.", "smc_model.", "ctc." or "pid.").
+  /// "measurement.angle_noise_std_rad"; the controller's under its
+  /// ControllerTraits::kField: "smc.", "smc_model.", "ctc.", "pid.").
   static ValidationReport validate(const ScenarioOptions& o);
 };
 
@@ -106,8 +110,9 @@ struct TraceRow {
   JointVector<double> theta = JointVector<double>::Zero();      ///< th(t_k), true [rad]
   JointVector<double> omega = JointVector<double>::Zero();      ///< th'(t_k), true [rad/s]
   /// Sliding variable sigma_k = Lambda e + e' [rad/s] of the measured
-  /// state: the controller's own for smc and smc_model; for ctc and pid,
-  /// which have none, computed with smc.lambda_per_s for comparison.
+  /// state: the controller's own where it has one (smc, smc_model); for
+  /// the others, computed with the paper SMC's default slopes Lambda for
+  /// comparison.
   JointVector<double> sigma = JointVector<double>::Zero();
   JointVector<double> u = JointVector<double>::Zero();  ///< controller torque u_k [N m]
   /// The model-free or model-based part of u_k [N m]: smc: the filtered
