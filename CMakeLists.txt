@@ -7,26 +7,89 @@ project(fingersmc
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+
+# As a subproject (add_subdirectory, FetchContent) fingersmc must not impose
+# itself on the parent: no forced build type, no global output folder, no
+# tests, benchmarks, apps or install rules unless the parent asks for them
+# with the options below. The master-project switch is ON when this is the
+# top-level project (the same idea as Sophus' SOPHUS_MASTER_PROJECT).
+option(FINGERSMC_MASTER_PROJECT "Build fingersmc as the top-level project (tests, apps, install rules, bin/)"
+  ${PROJECT_IS_TOP_LEVEL})
+# Cross-compiling (a firmware build, e.g. cmake/toolchains/arm-none-eabi-
+# cortex-m4f.cmake): nothing of the host stack (SUNDIALS, CLI11, Catch2,
+# Google Benchmark, Python) is looked for, and the parts that need it are off.
+if(CMAKE_CROSSCOMPILING)
+  set(_fingersmc_host OFF)
+else()
+  set(_fingersmc_host ON)
+endif()
+if(FINGERSMC_MASTER_PROJECT AND _fingersmc_host)
+  set(_fingersmc_host_master ON)
+else()
+  set(_fingersmc_host_master OFF)
+endif()
+
+if(FINGERSMC_MASTER_PROJECT)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
 
 include(GNUInstallDirs)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 include(CMakePackageConfigHelpers)
 
-option(FINGERSMC_BUILD_SIM "Build the CVODE plant (fingersmc::sim) and finger_sim" ON)
-option(FINGERSMC_BUILD_TESTS "Build the test suite" ON)
+option(FINGERSMC_BUILD_SIM "Build the CVODE plant (fingersmc::sim); host only (needs SUNDIALS)" ${_fingersmc_host})
+option(FINGERSMC_BUILD_IO "Build the reference CSV reader (fingersmc::io); host only (heap and exceptions)"
+  ${_fingersmc_host})
+option(FINGERSMC_BUILD_APPS "Build finger_sim and finger_sweep (need fingersmc::sim, fingersmc::io, CLI11)"
+  ${_fingersmc_host_master})
+option(FINGERSMC_BUILD_TESTS "Build the host test suite (Catch2, Python)" ${_fingersmc_host_master})
+option(FINGERSMC_INSTALL "Add the install rules and the package config" ${FINGERSMC_MASTER_PROJECT})
 # The benchmarks build by default where Google Benchmark is installed, so that
 # ctest's smoke runs keep them from rotting (apps/benchmarks).
-find_package(benchmark 1.7 QUIET)
-option(FINGERSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${benchmark_FOUND})
+if(_fingersmc_host_master)
+  find_package(benchmark 1.7 QUIET)
+  set(_fingersmc_bench_default ${benchmark_FOUND})
+else()
+  set(_fingersmc_bench_default OFF)
+endif()
+option(FINGERSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${_fingersmc_bench_default})
+# The firmware images of cmake/boards/<board>/ (tests/embedded/firmware):
+# built by default when this project itself is cross-compiled for the
+# Cortex-M4F; a parent firmware project builds its own images instead.
+if(FINGERSMC_MASTER_PROJECT AND CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
+  set(_fingersmc_board_default mps2-an386)
+else()
+  set(_fingersmc_board_default "")
+endif()
+set(FINGERSMC_BOARD "${_fingersmc_board_default}" CACHE STRING
+  "Board whose firmware images to build (cmake/boards/<board>/; empty: none)")
+# Off by default (the toolchain lets GCC fuse a*b+c into the M4's VFMA,
+# faster and as accurate); ON gives float results equal to a host build
+# without FMA bit for bit (docs/embedded.md, "Agreement"). It applies to the
+# whole tree, so that the C interface and the images agree.
+option(FINGERSMC_FIRMWARE_NO_FP_CONTRACT "Compile everything with -ffp-contract=off" OFF)
+if(FINGERSMC_FIRMWARE_NO_FP_CONTRACT)
+  add_compile_options($<$<COMPILE_LANG_AND_ID:C,GNU,Clang>:-ffp-contract=off>
+                      $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
+endif()
 option(FINGERSMC_WARNINGS_AS_ERRORS "Treat warnings on our own code as errors" OFF)
 option(FINGERSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # The sanitizer and fuzz tests configure nested trees of this project; those
 # trees set this OFF so that they do not recurse into nested builds again
 # (tests/*.cmake guard their nested-build tests with it).
 option(FINGERSMC_NESTED_TESTS "Add the tests that configure nested build trees (sanitize, fuzz, cross, packaging)" ON)
+
+if(CMAKE_CROSSCOMPILING)
+  set(_fingersmc_board_note "no board images")
+  if(FINGERSMC_BOARD)
+    set(_fingersmc_board_note "the ${FINGERSMC_BOARD} images")
+  endif()
+  message(STATUS "fingersmc: cross-compiling for ${CMAKE_SYSTEM_NAME}/${CMAKE_SYSTEM_PROCESSOR}: "
+                 "building fingersmc::core, fingersmc::c and ${_fingersmc_board_note}; fingersmc::sim, "
+                 "fingersmc::io, the apps, the benchmarks and the host tests are off")
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -56,28 +119,17 @@ if(FINGERSMC_BUILD_TESTS)
   enable_testing()
 endif()
 
-set(FINGERSMC_EXPORT_TARGETS fingersmc_core)
+# The compiled libraries (src/) append themselves to this list.
+set(FINGERSMC_EXPORT_TARGETS "")
 add_subdirectory(src)
 add_subdirectory(apps)
+if(FINGERSMC_BOARD)
+  add_subdirectory(tests/embedded/firmware)
+endif()
 
-# ---- install and package config ------------------------------------------
-install(DIRECTORY include/fingersmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS ${FINGERSMC_EXPORT_TARGETS} EXPORT fingersmcTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT fingersmcTargets NAMESPACE fingersmc::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fingersmc)
-set(FINGERSMC_CONFIG_HAS_SIM ${FINGERSMC_BUILD_SIM})
-configure_package_config_file(cmake/fingersmcConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/fingersmcConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fingersmc)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/fingersmcConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/fingersmcConfig.cmake ${PROJECT_BINARY_DIR}/fingersmcConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fingersmc)
-install(FILES data/index_finger_closing.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/fingersmc)
+if(FINGERSMC_INSTALL)
+  include(cmake/fingersmc_install.cmake)
+endif()
 
 if(FINGERSMC_BUILD_TESTS)
   add_subdirectory(tests)

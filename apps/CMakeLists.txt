@@ -1,14 +1,14 @@
-# Command-line programs. finger_sim and finger_sweep need the simulator;
-# the benchmarks are optional (FINGERSMC_BUILD_BENCHMARKS).
-if(FINGERSMC_BUILD_SIM)
+# Command-line programs. finger_sim and finger_sweep need the simulator and
+# the reference reader (FINGERSMC_BUILD_APPS, host only); the benchmarks are
+# optional (FINGERSMC_BUILD_BENCHMARKS). Explicit subdirectories: a missing
+# one fails the configure instead of dropping its program silently.
+if(FINGERSMC_BUILD_APPS AND FINGERSMC_BUILD_SIM AND FINGERSMC_BUILD_IO)
   add_subdirectory(common)
-endif()
-if(FINGERSMC_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/finger_sim/CMakeLists.txt)
   add_subdirectory(finger_sim)
-endif()
-if(FINGERSMC_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/finger_sweep/CMakeLists.txt)
   add_subdirectory(finger_sweep)
+elseif(FINGERSMC_BUILD_APPS)
+  message(STATUS "fingersmc: finger_sim and finger_sweep skipped (they need FINGERSMC_BUILD_SIM and FINGERSMC_BUILD_IO)")
 endif()
-if(FINGERSMC_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+if(FINGERSMC_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -1,8 +1,16 @@
-# Compiled parts of fingersmc. Each area adds its own targets here and
-# appends them to FINGERSMC_EXPORT_TARGETS (set with PARENT_SCOPE).
-foreach(area IN ITEMS io c sim)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
+# Compiled parts of fingersmc. Each area adds its own targets and appends
+# them to FINGERSMC_EXPORT_TARGETS (set with PARENT_SCOPE). The list is
+# explicit, so that a missing area fails the configure instead of dropping
+# its target silently.
+#   c    the C interface: core only, also built when cross-compiling
+#   io   host only: it allocates and throws (FINGERSMC_BUILD_IO)
+#   sim  host only: SUNDIALS (FINGERSMC_BUILD_SIM); src/sim/CMakeLists.txt
+#        also returns early when the option is OFF
+add_subdirectory(c)
+if(FINGERSMC_BUILD_IO)
+  add_subdirectory(io)
+endif()
+if(FINGERSMC_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
 set(FINGERSMC_EXPORT_TARGETS ${FINGERSMC_EXPORT_TARGETS} PARENT_SCOPE)

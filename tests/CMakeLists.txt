@@ -1,3 +1,7 @@
+# The host test suite: the tests need the reference reader and Catch2.
+if(NOT TARGET fingersmc::io)
+  message(FATAL_ERROR "FINGERSMC_BUILD_TESTS needs FINGERSMC_BUILD_IO (the tests read the reference data)")
+endif()
 find_package(Catch2 2.13 REQUIRED)
 
 # One Catch2 main for every test executable.
@@ -17,9 +21,8 @@ function(fingersmc_add_test name)
 endfunction()
 
 # Each area keeps its tests in its own file, so that work on one area does
-# not touch another's.
+# not touch another's. The list is explicit: a missing file fails the
+# configure instead of dropping its tests silently.
 foreach(area IN ITEMS trig core controller reference c_api embedded sim cli packaging reliability format)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
-  endif()
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
 endforeach()

@@ -1,4 +1,5 @@
-# Embedded proof (issue 3) and the QEMU replay (issue 7); docs/embedded.md.
+# The core without heap or exceptions, cross-compiled for the Cortex-M4F,
+# on QEMU, and as a dependency of firmware projects; docs/embedded.md.
 set(FINGERSMC_EMBEDDED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/embedded)
 
 # ---- 1. the whole core in float with firmware flags (host compiler) ------
@@ -23,9 +24,12 @@ target_compile_definitions(test_freestanding_check PRIVATE EIGEN_NO_MALLOC)
 add_test(NAME test_freestanding_check COMMAND test_freestanding_check)
 set_tests_properties(test_freestanding_check PROPERTIES LABELS "embedded")
 
-# ---- 2. the Cortex-M4F images and the QEMU replay (nested cross tree) -----
+# ---- 2. the Cortex-M4F images and the QEMU replay (the cross tree) --------
+# embedded_cross_build configures this project itself with the toolchain
+# file (tests/embedded/cross_build.sh), as a firmware developer would; the
+# tree builds fingersmc::c and the board images of tests/embedded/firmware.
 # replay_tool records the default scenario on the host (needs the
-# simulator) and checks the firmware's outputs against it.
+# simulator) for the replay image and checks the firmware's outputs.
 set(_replay_tool "-")
 if(TARGET fingersmc::sim AND TARGET fingersmc::io)
   add_executable(fingersmc_replay_tool ${FINGERSMC_EMBEDDED_DIR}/replay_tool.cpp)
@@ -39,8 +43,9 @@ endif()
 if(FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITIZE)
   set(_emb_bin ${CMAKE_CURRENT_BINARY_DIR}/embedded-cm4)
   set(_csv ${PROJECT_SOURCE_DIR}/data/index_finger_closing.csv)
-  # Cross-compiles firmware_loop.elf and replay.elf, fails on heap, new or
-  # exception symbols in them, prints flash and RAM.
+  # Cross-compiles the tree (fingersmc::c, firmware_loop.elf, replay.elf)
+  # and replay.elf without FMA contraction, fails on heap, new or exception
+  # symbols in the images, prints flash and RAM.
   add_test(NAME embedded_cross_build
     COMMAND bash ${FINGERSMC_EMBEDDED_DIR}/cross_build.sh ${PROJECT_SOURCE_DIR} ${_emb_bin} ${_replay_tool} ${_csv})
   set_tests_properties(embedded_cross_build PROPERTIES
@@ -48,27 +53,61 @@ if(FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITIZE)
     FIXTURES_SETUP fingersmc_cm4_images)
   # The 1 kHz SysTick loop of the C interface on QEMU mps2-an386.
   add_test(NAME embedded_qemu_firmware_loop
-    COMMAND bash ${FINGERSMC_EMBEDDED_DIR}/run_qemu.sh ${_emb_bin}/tree/firmware_loop.elf
+    COMMAND bash ${FINGERSMC_EMBEDDED_DIR}/run_qemu.sh ${_emb_bin}/tree/bin/firmware_loop.elf
       ${_emb_bin}/firmware_loop.out 60)
   set_tests_properties(embedded_qemu_firmware_loop PROPERTIES
     LABELS "embedded" SKIP_RETURN_CODE 77 TIMEOUT 120 FIXTURES_REQUIRED fingersmc_cm4_images)
   if(TARGET fingersmc_replay_tool)
     # The replay: firmware u_k and forces against the host's float and
-    # double runs, and instructions per step (budget: issue 7, 1 % of a
-    # 1 kHz period at 168 MHz).
+    # double runs, and instructions per step. Budget: 1 % of a 1 kHz
+    # control period on a 168 MHz Cortex-M4F, at about one cycle per
+    # instruction (docs/embedded.md, "Instructions per step").
     set(FINGERSMC_REPLAY_INSTRUCTION_BUDGET 1680 CACHE STRING
       "Largest mean instruction count of step() with tendon allocation on the Cortex-M4F replay")
     add_test(NAME embedded_qemu_replay
-      COMMAND bash ${FINGERSMC_EMBEDDED_DIR}/run_qemu.sh ${_emb_bin}/tree/replay.elf ${_emb_bin}/replay.out 120
+      COMMAND bash ${FINGERSMC_EMBEDDED_DIR}/run_qemu.sh ${_emb_bin}/tree/bin/replay.elf ${_emb_bin}/replay.out 120
         $<TARGET_FILE:fingersmc_replay_tool> ${_csv} ${FINGERSMC_REPLAY_INSTRUCTION_BUDGET})
     set_tests_properties(embedded_qemu_replay PROPERTIES
       LABELS "embedded" SKIP_RETURN_CODE 77 TIMEOUT 300 FIXTURES_REQUIRED fingersmc_cm4_images)
     # The same replay built without FMA contraction (as replay_tool is):
     # the firmware's float results must equal the host's bit for bit.
     add_test(NAME embedded_qemu_replay_exact
-      COMMAND bash ${FINGERSMC_EMBEDDED_DIR}/run_qemu.sh ${_emb_bin}/tree-exact/replay.elf
+      COMMAND bash ${FINGERSMC_EMBEDDED_DIR}/run_qemu.sh ${_emb_bin}/tree-exact/bin/replay.elf
         ${_emb_bin}/replay-exact.out 120 $<TARGET_FILE:fingersmc_replay_tool> ${_csv} --exact)
     set_tests_properties(embedded_qemu_replay_exact PROPERTIES
       LABELS "embedded" SKIP_RETURN_CODE 77 TIMEOUT 300 FIXTURES_REQUIRED fingersmc_cm4_images)
   endif()
+
+  # ---- 3. fingersmc as a dependency of firmware projects ------------------
+  # Three downstream projects (tests/firmware_consumers/), cross-compiled
+  # with the toolchain file, each checked for heap and exception symbols
+  # and run on QEMU: add_subdirectory and FetchContent of this source tree
+  # (fingersmc must not impose itself on them), and find_package from the
+  # cross tree's install; the last also from the host install of the
+  # packaging tests, which must give the header-only core only.
+  set(_consumers ${CMAKE_CURRENT_SOURCE_DIR}/firmware_consumers)
+  set(_consumer_bin ${CMAKE_CURRENT_BINARY_DIR}/firmware-consumers)
+  foreach(kind IN ITEMS subdirectory fetchcontent)
+    add_test(NAME embedded_consumer_${kind}
+      COMMAND bash ${_consumers}/run_consumer.sh ${_consumers}/${kind} ${_consumer_bin}/${kind} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(embedded_consumer_${kind} PROPERTIES
+      LABELS "embedded" SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
+  endforeach()
+  set(_cm4_prefix ${_consumer_bin}/cm4-prefix)
+  add_test(NAME embedded_consumer_find_package
+    COMMAND bash ${_consumers}/run_consumer.sh ${_consumers}/find_package ${_consumer_bin}/find_package
+      ${PROJECT_SOURCE_DIR} --install ${_emb_bin}/tree ${_cm4_prefix}
+      -DCMAKE_PREFIX_PATH=${_cm4_prefix} -DFINGERSMC_EXPECTED_PREFIX=${_cm4_prefix})
+  set_tests_properties(embedded_consumer_find_package PROPERTIES
+    LABELS "embedded" SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2 FIXTURES_REQUIRED fingersmc_cm4_images)
+  # The host install (tests/packaging.cmake) holds x86-64 libraries: a
+  # firmware build may take its core, never its compiled libraries.
+  set(_host_prefix ${CMAKE_BINARY_DIR}/packaging/prefix)
+  add_test(NAME embedded_consumer_find_package_host_install
+    COMMAND bash ${_consumers}/run_consumer.sh ${_consumers}/find_package ${_consumer_bin}/find_package-host
+      ${PROJECT_SOURCE_DIR} -DCMAKE_PREFIX_PATH=${_host_prefix} -DFINGERSMC_EXPECTED_PREFIX=${_host_prefix}
+      -DCONSUMER_EXPECT_C=OFF)
+  set_tests_properties(embedded_consumer_find_package_host_install PROPERTIES
+    LABELS "embedded" SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2
+    FIXTURES_REQUIRED "fingersmc_pkg_clean;fingersmc_pkg_installed")
 endif()

@@ -1,4 +1,4 @@
-# Packaging (issue 2): install this build tree into a fresh prefix under the
+# Packaging: install this build tree into a fresh prefix under the
 # build directory, then configure, build and run the downstream project of
 # tests/packaging/ against it with find_package(fingersmc). ctest runs after
 # the build, and the fixtures order clean -> install -> downstream (also

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# Cross-compiles the embedded images for the Cortex-M4F (issue 3, issue 7)
-# in a nested tree and checks them:
-#   cross_build.sh <fingersmc source> <nested build dir> <replay_tool|-> <reference.csv>
-# - generates the replay data with replay_tool (skipped when it is "-"),
-# - configures tests/embedded/firmware with the toolchain file and builds,
-# - fails when a linked image references malloc, operator new, exceptions
-#   or the C++ runtime's throw/allocate (arm-none-eabi-nm on the final ELF),
+# Cross-compiles fingersmc itself, the top-level project, for the Cortex-M4F
+# with cmake/toolchains/arm-none-eabi-cortex-m4f.cmake, as a firmware
+# developer would, and checks the board images it builds:
+#   cross_build.sh <fingersmc source> <build dir> <replay_tool|-> <reference.csv>
+# - generates the replay data with replay_tool (skipped when it is "-": then
+#   the tree builds no replay.elf),
+# - configures <build dir>/tree (nothing of the host stack is looked for)
+#   and builds everything: fingersmc::c and the board images, each checked
+#   after its link for heap, new and exception symbols,
 # - builds replay.elf a second time without FMA contraction (tree-exact),
 #   for the bit-equality replay,
-# - prints flash and RAM (arm-none-eabi-size).
+# - checks every image again (cmake/check_firmware_image.cmake) and prints
+#   flash and RAM (arm-none-eabi-size).
 # Exit 77 (ctest SKIP_RETURN_CODE) only when the cross compiler is absent.
 set -euo pipefail
 src=$1 bin=$2 replay_tool=$3 csv=$4
@@ -24,7 +27,7 @@ mkdir -p "$bin"
 replay_args=()
 if [ "$replay_tool" != "-" ]; then
   "$replay_tool" generate "$csv" "$bin/replay_data.cpp"
-  replay_args=(-DREPLAY_DATA="$bin/replay_data.cpp")
+  replay_args=(-DFINGERSMC_REPLAY_DATA="$bin/replay_data.cpp")
 fi
 
 generator=()
@@ -32,14 +35,15 @@ if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
 build_tree() {  # <tree> <target or all> <extra cmake args...>
   local tree=$1 target=$2
   shift 2
-  if ! cmake -S "$src/tests/embedded/firmware" -B "$bin/$tree" "${generator[@]}" \
+  if ! cmake -S "$src" -B "$bin/$tree" "${generator[@]}" \
       -DCMAKE_TOOLCHAIN_FILE="$src/cmake/toolchains/arm-none-eabi-cortex-m4f.cmake" \
-      -DCMAKE_BUILD_TYPE=Release -DFINGERSMC_SOURCE_DIR="$src" "${replay_args[@]}" "$@" \
+      -DCMAKE_BUILD_TYPE=Release -DFINGERSMC_WARNINGS_AS_ERRORS=ON "${replay_args[@]}" "$@" \
       >"$bin/$tree-configure.log" 2>&1; then
     cat "$bin/$tree-configure.log"
     echo "cross_build: configuring the Cortex-M4F tree $tree failed (log above: $bin/$tree-configure.log)"
     exit 1
   fi
+  grep -E '^-- fingersmc: ' "$bin/$tree-configure.log" | sed "s|^-- |cross_build: $tree: |"
   if ! cmake --build "$bin/$tree" -j2 --target "$target" >"$bin/$tree-build.log" 2>&1; then
     cat "$bin/$tree-build.log"
     echo "cross_build: building the Cortex-M4F tree $tree failed (log above: $bin/$tree-build.log)"
@@ -49,25 +53,19 @@ build_tree() {  # <tree> <target or all> <extra cmake args...>
 build_tree tree all
 if [ "$replay_tool" != "-" ]; then build_tree tree-exact replay -DFINGERSMC_FIRMWARE_NO_FP_CONTRACT=ON; fi
 
-# Symbols no image may reference (defined or undefined): the heap, operator
-# new/new[] (size_t is unsigned int on ARM: _Znwj, _Znaj, and their
-# nothrow/aligned variants share these prefixes), exception throwing and
-# allocation, and the C++ runtime's personality routine.
-forbidden='^(malloc|_malloc_r|calloc|_calloc_r|realloc|_realloc_r|free|_free_r|_sbrk|_sbrk_r|_Znwj.*|_Znaj.*|__cxa_throw|__cxa_allocate_exception|__cxa_begin_catch|__gxx_personality_v0)$'
+# The images the tree lists (tests/embedded/firmware/CMakeLists.txt keeps
+# the one list), plus the exact replay.
+mapfile -t images <"$bin/tree/firmware_images.txt"
+if [ "$replay_tool" != "-" ]; then images+=("$bin/tree-exact/bin/replay.elf"); fi
 status=0
-images=("$bin/tree/firmware_loop.elf")
-if [ "$replay_tool" != "-" ]; then images+=("$bin/tree/replay.elf" "$bin/tree-exact/replay.elf"); fi
 for elf in "${images[@]}"; do
-  name=$(basename "$(dirname "$elf")")/$(basename "$elf")
+  name=$(basename "$(dirname "$(dirname "$elf")")")/$(basename "$elf")
   if [ ! -f "$elf" ]; then
     echo "cross_build: $name was not built"
     status=1
     continue
   fi
-  bad=$(arm-none-eabi-nm "$elf" | awk '{print $NF}' | grep -E "$forbidden" || true)
-  if [ -n "$bad" ]; then
-    echo "cross_build: $name references forbidden symbols (heap, operator new or exceptions):"
-    echo "$bad" | sed 's/^/  /'
+  if ! cmake -DNM=arm-none-eabi-nm -DIMAGE="$elf" -P "$src/cmake/check_firmware_image.cmake" 2>&1; then
     status=1
   fi
   # Flash = .text + .data (its initial values); RAM = .data + .bss (the

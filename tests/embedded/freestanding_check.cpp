@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Firmware-flags check of the whole core in float (issue 3, "Embedded
-// proof"): compiled with -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC and
-// with assertions on (no NDEBUG), so that Eigen's malloc guard aborts if
-// anything heap-allocates. Every class template of the core is explicitly
-// instantiated for float (all members, called or not), and every function
-// is called once, so a float-only breakage or a heap use shows here.
-// The test exits 0 when every call returned finite numbers; a build error
-// is a failure of the normal build.
+// Firmware-flags check of the whole core in float: compiled with
+// -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC and with assertions on (no
+// NDEBUG), so that Eigen's malloc guard aborts if anything heap-allocates.
+// Every class template of the core is explicitly instantiated for float
+// (all members, called or not), and every function is called once, so a
+// float-only breakage or a heap use shows here. The test exits 0 when every
+// call returned finite numbers; a build error is a failure of the normal
+// build.
 #include <cmath>
 #include <cstdio>
 
@@ -53,7 +53,7 @@ template struct AllocationOptions<float>;
 template struct SafetyLimits<float>;
 template struct PolynomialReference<float>;
 template class SlidingModeController<float>;
-template class ModelSlidingModeController<float>;  // the baselines (issue 3)
+template class ModelSlidingModeController<float>;  // the baselines
 template class ComputedTorqueController<float>;
 template class PidController<float>;
 template struct TendonForces<float>;

@@ -1,56 +1,66 @@
-# The embedded images of fingersmc (issue 3 "Embedded proof", issue 7),
-# configured by tests/embedded/run_cross_build.cmake with the toolchain
-# cmake/toolchains/arm-none-eabi-cortex-m4f.cmake for QEMU's mps2-an386:
+# The board images of fingersmc, added by the top-level CMakeLists when it is
+# configured with a cross toolchain and FINGERSMC_BOARD is set (by default
+# mps2-an386 under cmake/toolchains/arm-none-eabi-cortex-m4f.cmake):
 #   firmware_loop.elf  C firmware: the C interface in a 1 kHz SysTick loop
 #   replay.elf         C++: SlidingModeController<float> over the host's
-#                      recorded default scenario (REPLAY_DATA), with
-#                      instruction counts per step
-cmake_minimum_required(VERSION 3.25)
-project(fingersmc_firmware LANGUAGES C CXX ASM)
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_C_STANDARD 11)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
+#                      recorded default scenario (FINGERSMC_REPLAY_DATA),
+#                      with instruction counts per step
+# This file is the one list of board images: a new image is one
+# fingersmc_firmware_image() call below (and its QEMU test in
+# tests/embedded.cmake). Each image is checked after its link for heap,
+# operator new and exception symbols (cmake/check_firmware_image.cmake),
+# so the cross build itself fails on them.
 if(NOT CMAKE_CROSSCOMPILING)
-  message(FATAL_ERROR "configure this project with -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-none-eabi-cortex-m4f.cmake")
+  message(FATAL_ERROR "FINGERSMC_BOARD='${FINGERSMC_BOARD}' needs a cross toolchain, e.g. "
+                      "-DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-none-eabi-cortex-m4f.cmake")
+endif()
+set(_board_cmake ${PROJECT_SOURCE_DIR}/cmake/boards/${FINGERSMC_BOARD}/board.cmake)
+if(NOT EXISTS ${_board_cmake})
+  message(FATAL_ERROR "FINGERSMC_BOARD='${FINGERSMC_BOARD}': no ${_board_cmake}")
+endif()
+include(${_board_cmake})
+set(CMAKE_C_STANDARD 11)
+if(NOT CMAKE_NM)
+  message(FATAL_ERROR "no nm for the cross toolchain: the board images cannot be checked for heap symbols")
 endif()
 
-set(FINGERSMC_SOURCE_DIR "" CACHE PATH "fingersmc's source tree")
-# Off by default (the toolchain lets GCC fuse a*b+c into the M4's VFMA,
-# faster and as accurate); ON gives float results equal to a host build
-# without FMA bit for bit (docs/embedded.md, "Agreement").
-option(FINGERSMC_FIRMWARE_NO_FP_CONTRACT "Compile the images with -ffp-contract=off" OFF)
-if(FINGERSMC_FIRMWARE_NO_FP_CONTRACT)
-  add_compile_options(-ffp-contract=off)
+# The replay embeds data that only the host can make: the host simulator's
+# run of the default scenario (fingersmc_replay_tool generate, a host target
+# of tests/embedded.cmake). It is not committed: it is an output of
+# src/sim, would go stale silently when the plant or the scenario changes,
+# and the replay is checked against the host anyway. So replay.elf is built
+# only when the data is given; a cross-only configure builds the others.
+set(FINGERSMC_REPLAY_DATA "" CACHE FILEPATH
+  "Replay data generated on the host (fingersmc_replay_tool generate <csv> <out.cpp>); empty: no replay.elf")
+
+set(FINGERSMC_FIRMWARE_IMAGES "")
+# fingersmc_firmware_image(name sources...): a board executable linked with
+# the board files, checked for forbidden symbols after the link.
+function(fingersmc_firmware_image name)
+  fingersmc_board_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE fingersmc_warnings)
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:${name}>
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_firmware_image.cmake
+    VERBATIM)
+  set(FINGERSMC_FIRMWARE_IMAGES ${FINGERSMC_FIRMWARE_IMAGES} ${name} PARENT_SCOPE)
+endfunction()
+
+fingersmc_firmware_image(firmware_loop firmware_loop.c)
+target_link_libraries(firmware_loop PRIVATE fingersmc::c)
+
+if(FINGERSMC_REPLAY_DATA)
+  fingersmc_firmware_image(replay replay_main.cpp ${FINGERSMC_REPLAY_DATA})
+  target_link_libraries(replay PRIVATE fingersmc::c fingersmc::core)
 endif()
-set(REPLAY_DATA "" CACHE FILEPATH "Generated replay data source (tests/embedded/replay_tool generate)")
-if(NOT EXISTS ${FINGERSMC_SOURCE_DIR}/include/fingersmc/sliding_mode.hpp)
-  message(FATAL_ERROR "FINGERSMC_SOURCE_DIR='${FINGERSMC_SOURCE_DIR}' is not fingersmc's source tree")
-endif()
 
-# The core as the top-level project defines it (header-only, Eigen only),
-# so that src/c's own CMakeLists builds the C interface unchanged.
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-add_library(fingersmc_core INTERFACE)
-add_library(fingersmc::core ALIAS fingersmc_core)
-target_include_directories(fingersmc_core INTERFACE ${FINGERSMC_SOURCE_DIR}/include)
-target_link_libraries(fingersmc_core INTERFACE Eigen3::Eigen)
-add_library(fingersmc_warnings INTERFACE)
-target_compile_options(fingersmc_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Werror)
-add_subdirectory(${FINGERSMC_SOURCE_DIR}/src/c ${CMAKE_BINARY_DIR}/fingersmc_c)
-
-include(${FINGERSMC_SOURCE_DIR}/cmake/boards/mps2-an386/board.cmake)
-
-fingersmc_board_executable(firmware_loop firmware_loop.c)
-target_link_libraries(firmware_loop PRIVATE fingersmc::c fingersmc_warnings)
-
-if(REPLAY_DATA)
-  fingersmc_board_executable(replay replay_main.cpp ${REPLAY_DATA})
-  target_include_directories(replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(replay PRIVATE fingersmc::c fingersmc::core fingersmc_warnings)
-endif()
+# The built images, one path a line, for tests/embedded/cross_build.sh
+# (sizes) and for a user who flashes them.
+set(_image_list "")
+foreach(image IN LISTS FINGERSMC_FIRMWARE_IMAGES)
+  string(APPEND _image_list "$<TARGET_FILE:${image}>\n")
+endforeach()
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/firmware_images.txt CONTENT "${_image_list}")
+list(JOIN FINGERSMC_FIRMWARE_IMAGES ", " _image_names)
+message(STATUS "fingersmc: ${FINGERSMC_BOARD} images: ${_image_names}")

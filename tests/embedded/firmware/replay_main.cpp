@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The replay firmware (issue 7): SlidingModeController<float> runs over the
+// The replay firmware: SlidingModeController<float> runs over the
 // host's recorded default scenario (replay_data.hpp), sample by sample, and
 // reports u_k, the tendon forces and the SysTick counts of each step
 // through semihosting; tests/embedded/replay_tool (compare) checks them.
