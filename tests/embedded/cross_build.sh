@@ -5,7 +5,8 @@
 #   cross_build.sh <fingersmc source> <build dir> <replay_tool|-> <reference.csv>
 # - generates the replay data with replay_tool (skipped when it is "-": then
 #   the tree builds no replay.elf),
-# - configures <build dir>/tree (nothing of the host stack is looked for)
+# - configures <build dir>/tree, fails when it looked for any package but
+#   Eigen (SUNDIALS, CLI11, Catch2, Google Benchmark, Python: host only),
 #   and builds everything: fingersmc::c and the board images, each checked
 #   after its link for heap, new and exception symbols,
 # - builds replay.elf a second time without FMA contraction (tree-exact),
@@ -51,6 +52,15 @@ build_tree() {  # <tree> <target or all> <extra cmake args...>
   fi
 }
 build_tree tree all
+# Nothing of the host stack may be looked for in a cross configure: the only
+# package there is Eigen (header-only). Every find_package leaves a <Pkg>_DIR
+# entry in the cache, found or not; FindPython3 leaves Python3_* entries.
+looked_for=$(grep -oE '^[A-Za-z0-9_]+_DIR:PATH=|^Python3?_[A-Z_]+:' "$bin/tree/CMakeCache.txt" |
+  sed -E 's/_DIR:PATH=$//; s/:$//' | grep -vx 'Eigen3' || true)
+if [ -n "$looked_for" ]; then
+  echo "cross_build: the cross configure looked for host packages: $(echo "$looked_for" | tr '\n' ' ')"
+  exit 1
+fi
 if [ "$replay_tool" != "-" ]; then build_tree tree-exact replay -DFINGERSMC_FIRMWARE_NO_FP_CONTRACT=ON; fi
 
 # The images the tree lists (tests/embedded/firmware/CMakeLists.txt keeps
