@@ -81,14 +81,28 @@ option(FINGERSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 # (tests/*.cmake guard their nested-build tests with it).
 option(FINGERSMC_NESTED_TESTS "Add the tests that configure nested build trees (sanitize, fuzz, cross, packaging)" ON)
 
+# One line that says what a cross configure builds and what it leaves off.
 if(CMAKE_CROSSCOMPILING)
-  set(_fingersmc_board_note "no board images")
+  set(_fingersmc_built fingersmc::core fingersmc::c)
+  set(_fingersmc_off "")
+  foreach(_part IN ITEMS "SIM=fingersmc::sim" "IO=fingersmc::io" "APPS=the apps" "BENCHMARKS=the benchmarks"
+                         "TESTS=the host tests")
+    string(REGEX MATCH "^([A-Z]+)=(.*)$" _part "${_part}")
+    if(FINGERSMC_BUILD_${CMAKE_MATCH_1})
+      list(APPEND _fingersmc_built "${CMAKE_MATCH_2}")
+    else()
+      list(APPEND _fingersmc_off "${CMAKE_MATCH_2}")
+    endif()
+  endforeach()
   if(FINGERSMC_BOARD)
-    set(_fingersmc_board_note "the ${FINGERSMC_BOARD} images")
+    list(APPEND _fingersmc_built "the ${FINGERSMC_BOARD} images")
+  else()
+    list(APPEND _fingersmc_off "the board images")
   endif()
+  list(JOIN _fingersmc_built ", " _fingersmc_built)
+  list(JOIN _fingersmc_off ", " _fingersmc_off)
   message(STATUS "fingersmc: cross-compiling for ${CMAKE_SYSTEM_NAME}/${CMAKE_SYSTEM_PROCESSOR}: "
-                 "building fingersmc::core, fingersmc::c and ${_fingersmc_board_note}; fingersmc::sim, "
-                 "fingersmc::io, the apps, the benchmarks and the host tests are off")
+                 "building ${_fingersmc_built}; off: ${_fingersmc_off}")
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
