@@ -4,7 +4,9 @@
 // drive, and the sensor model's portable noise.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/measurement.hpp"
@@ -201,6 +203,12 @@ TEST_CASE("driving through the tendons equals driving by u without limits, and a
   // Limit the PIP flexor to half its peak: the plant sees the clipped force.
   const TrackingSummary s = summarize(direct, 1.0);
   o.allocation.max_flexor_N(1) = 0.5 * s.peak_flexor_N(1);
+  // So starved, the PIP loses control and spins beyond a revolution: by
+  // default the run stops as diverged ...
+  CHECK_THROWS_AS(runScenario(o), DivergenceError);
+  // ... and with the bounds lifted it shows what the clipped force did.
+  o.divergence.max_abs_angle_rad = std::numeric_limits<double>::infinity();
+  o.divergence.max_consecutive_faults = 0;
   const ScenarioResult limited = runScenario(o);
   CHECK(limited.clipped_samples > 0);
   CHECK(summarize(limited, 1.0).max_error_deg(1) > 2 * s.max_error_deg(1));
@@ -314,4 +322,74 @@ TEST_CASE("the runner drives the selected controller with the scenario's dt, mod
     CHECK((row.sigma - sigma).norm() <= 1e-9 * (1 + sigma.norm()));
   });
   CHECK(worst_max_error_deg > 0.0);
+}
+
+TEST_CASE("a run that leaves the physical range stops with the sample, time, joint and angle") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  // Without the filter (T = 0) the paper's controller feeds u_{k-1} back
+  // unfiltered and the sampled loop spins the finger.
+  std::get<fingersmc::SlidingModeController<double>::Options>(o.controller).filter_tau_s = 0.0;
+  std::vector<TraceRow> rows;
+  bool stopped = false;
+  try {
+    runScenario(o, [&rows](const TraceRow& r) { rows.push_back(r); });
+  } catch (const DivergenceError& e) {
+    stopped = true;
+    INFO(e.what());
+    CHECK(e.kind() == DivergenceKind::angle);
+    CHECK(e.flagName() == "DIVERGED");
+    REQUIRE(e.joint() >= 0);
+    // The sink got every row up to and including the one that diverged.
+    REQUIRE(static_cast<long>(rows.size()) == e.sample() + 1);
+    CHECK(e.time_s() == rows.back().t_s);
+    CHECK(e.value() == rows.back().theta(e.joint()));
+    CHECK(std::abs(e.value()) > 2 * 3.141592653589793);
+    for (std::size_t k = 0; k + 1 < rows.size(); ++k)
+      CHECK(rows[k].theta.cwiseAbs().maxCoeff() <= 2 * 3.141592653589793);
+    const std::string what = e.what();
+    CHECK(what.find("sample " + std::to_string(e.sample())) != std::string::npos);
+    CHECK(what.find(e.joint() == 0 ? "MCP" : (e.joint() == 1 ? "PIP" : "DIP")) != std::string::npos);
+  }
+  CHECK(stopped);
+  // The same run with the bound lifted goes further than where it stopped.
+  o.divergence.max_abs_angle_rad = std::numeric_limits<double>::infinity();
+  long rows_unbounded = 0;
+  try {
+    runScenario(o, [&rows_unbounded](const TraceRow&) { ++rows_unbounded; });
+  } catch (const SimulationError&) {
+  }
+  CHECK(rows_unbounded > static_cast<long>(rows.size()));
+}
+
+TEST_CASE("a controller that rejects every measurement stops the run after the configured count") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.duration_s = 0.3;
+  o.plant.integrator = Integrator::erk;
+  o.measurement.angle_noise_std_rad = 1e308;  // every measurement absurd: every step faults
+  o.divergence.max_consecutive_faults = 40;
+  long rows = 0;
+  bool stopped = false;
+  try {
+    runScenario(o, [&rows](const TraceRow&) { ++rows; });
+  } catch (const DivergenceError& e) {
+    stopped = true;
+    CHECK(e.kind() == DivergenceKind::faulting);
+    CHECK(e.sample() == 39);  // faults from k = 0: the 40th is at k = 39
+    CHECK(e.value() == 40.0);
+    CHECK(rows == 40);
+  }
+  CHECK(stopped);
+}
+
+TEST_CASE("divergence bounds are validated by name") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.divergence.max_abs_angle_rad = std::numeric_limits<double>::quiet_NaN();
+  o.divergence.max_consecutive_faults = -1;
+  const std::string text = describe(ScenarioOptions::validate(o));
+  CHECK(text.find("divergence.max_abs_angle_rad") != std::string::npos);
+  CHECK(text.find("divergence.max_consecutive_faults") != std::string::npos);
+  o.divergence.max_abs_angle_rad = 0.0;
+  o.divergence.max_consecutive_faults = 0;
+  CHECK(describe(ScenarioOptions::validate(o)).find("max_consecutive_faults") == std::string::npos);
+  CHECK(describe(ScenarioOptions::validate(o)).find("divergence.max_abs_angle_rad") != std::string::npos);
 }

@@ -81,6 +81,11 @@ SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReferenc
     row.stats = result.stats;
     row.within_bounds = (row.summary.max_error_deg.array() <= options.bounds_deg.array()).all();
     return row;
+  } catch (const sim::DivergenceError& e) {
+    row.status = "diverged";  // left the physical range or faulted too long (sim/divergence.hpp)
+    row.controller_faults = e.counters().controller_faults;
+    row.clipped_samples = e.counters().clipped_samples;
+    row.stats = e.counters().stats;
   } catch (const sim::SimulationError& e) {
     row.status = e.flagName().empty() ? "simulation_error" : e.flagName();
   } catch (const std::invalid_argument&) {

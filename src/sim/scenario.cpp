@@ -3,6 +3,7 @@
 // tick, never accumulated time), plant held at u_k on [t_k, t_k+1).
 #include "fingersmc/sim/scenario.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -122,7 +123,46 @@ void validateController(ValidationReport& r, const ScenarioOptions& o,
   appendPrefixed(r, Controller::validate(c), prefix.c_str());
 }
 
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+/// Throws DivergenceError when the row just delivered leaves the bounds.
+void checkDivergence(const DivergenceOptions& d, long k, const TraceRow& row, long consecutive_faults) {
+  static const char* const kJointNames[kJoints] = {"MCP", "PIP", "DIP"};
+  const JointState<double> state{row.theta, row.omega};
+  for (int i = 0; i < kJoints; ++i) {
+    const double th = row.theta(i);
+    if (std::abs(th) > d.max_abs_angle_rad || std::isnan(th)) {
+      throw DivergenceError(DivergenceKind::angle, k, row.t_s, i, th, state,
+                            "diverged at sample " + std::to_string(k) + " (t = " + shortest(row.t_s) +
+                                " s): " + kJointNames[i] + " angle " + shortest(th) + " rad (" +
+                                shortest(th * kRadToDeg) + " deg) is beyond the limit of " +
+                                shortest(d.max_abs_angle_rad) + " rad");
+    }
+  }
+  if (d.max_consecutive_faults > 0 && consecutive_faults >= d.max_consecutive_faults) {
+    throw DivergenceError(DivergenceKind::faulting, k, row.t_s, -1, static_cast<double>(consecutive_faults),
+                          state,
+                          "diverged at sample " + std::to_string(k) + " (t = " + shortest(row.t_s) +
+                              " s): the controller rejected " + std::to_string(consecutive_faults) +
+                              " measurements in a row (the limit)");
+  }
+}
+
 }  // namespace
+
+ValidationReport DivergenceOptions::validate(const DivergenceOptions& o) {
+  ValidationReport r;
+  if (std::isnan(o.max_abs_angle_rad) || !(o.max_abs_angle_rad > 0.0))
+    r.add("max_abs_angle_rad", -1, "must be positive (infinity for no limit)", o.max_abs_angle_rad);
+  if (o.max_consecutive_faults < 0)
+    r.add("max_consecutive_faults", -1, "must not be negative (0 for no limit)",
+          static_cast<double>(o.max_consecutive_faults));
+  return r;
+}
 
 ValidationReport ScenarioOptions::validate(const ScenarioOptions& o) {
   ValidationReport r;
@@ -147,6 +187,7 @@ ValidationReport ScenarioOptions::validate(const ScenarioOptions& o) {
   appendPrefixed(r, plant, "plant.");
   appendPrefixed(r, fingersmc::validate(o.allocation), "allocation.");
   appendPrefixed(r, MeasurementOptions::validate(o.measurement), "measurement.");
+  appendPrefixed(r, DivergenceOptions::validate(o.divergence), "divergence.");
   std::visit(
       [&](const auto& own) {
         validateController<ControllerOf<std::decay_t<decltype(own)>>>(r, o, own, dt_ok);
@@ -187,6 +228,8 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
   }
   plant.reset(x0, 0.0);
 
+  long consecutive_faults = 0;
+  bool controller_faulted = false;
   const JointVector<double> comparison_lambda = SlidingModeController<double>::Options{}.lambda_per_s;
   ScenarioResult result;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -212,6 +255,7 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
           if (c.status() == Status::clipped || c.allocationStatus() == Status::clipped)
             ++result.clipped_samples;
           result.controller_faults = c.faultCount();
+          controller_faulted = c.fault();
         },
         controller);
     const Trig<double> trig(x.theta);
@@ -226,6 +270,13 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
     row.tau_fault_2_Nm = plant.faultTorque(input);
     sink(row);
     ++result.row_count;
+    consecutive_faults = controller_faulted ? consecutive_faults + 1 : 0;
+    try {
+      checkDivergence(o.divergence, k, row, consecutive_faults);
+    } catch (DivergenceError& e) {
+      e.setCounters({plant.stats(), result.controller_faults, result.clipped_samples});
+      throw;
+    }
     if (k < n_samples) plant.advance(static_cast<double>(k + 1) * o.dt_s, input);
   }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

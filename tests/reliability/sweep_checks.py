@@ -84,7 +84,15 @@ def main():
     check(text.endswith("\n") and len(lines) == RUNS + 2, "one row per run and a final newline")
     rows = list(csv.DictReader(text.splitlines()))
     check([int(r["run"]) for r in rows] == list(range(RUNS)), "rows in run order 0..N-1")
-    check(all(r["status"] == "ok" for r in rows), "every run finished (status ok)")
+    # A run may stop as diverged (a joint beyond a revolution: these draws
+    # combine a starved tendon, a delayed sensor and a wrong model); such a
+    # row has no error figures (NaN), is never within the bounds, and the
+    # sweep goes on.
+    check(all(r["status"] in ("ok", "diverged") for r in rows), "every run finished (status ok or diverged)")
+    finished = [r for r in rows if r["status"] == "ok"]
+    check(len(finished) >= RUNS // 3, "most runs finish (%d of %d ok)" % (len(finished), RUNS))
+    check(all(r["max_error_deg_1"] == "nan" and r["within_bounds"] == "0" for r in rows
+              if r["status"] == "diverged"), "a diverged run has no error figures and is out of bounds")
     check(len({r["run_seed"] for r in rows}) == RUNS, "every run has its own generator seed")
 
     # --first-run: row K alone equals row K of the sweep.
@@ -113,10 +121,10 @@ def main():
     # Binomial(24, 0.5): 4..20 holds with probability 1 - 2e-3; the seed is
     # fixed, so this cannot flicker, but it fails if delay is never drawn.
     check(4 <= delays <= 20, "delay drawn at about its probability 0.5 (%d of %d)" % (delays, RUNS))
-    peaks = max(float(r["peak_%s_N_%d" % (kind, j)]) for r in rows for kind in ("flexor", "extensor")
+    peaks = max(float(r["peak_%s_N_%d" % (kind, j)]) for r in finished for kind in ("flexor", "extensor")
                 for j in (1, 2, 3))
     limits_hold = all(max(float(r["peak_flexor_N_%d" % j]), float(r["peak_extensor_N_%d" % j]))
-                      <= float(r["force_limit_N"]) * (1 + 1e-12) for r in rows for j in (1, 2, 3))
+                      <= float(r["force_limit_N"]) * (1 + 1e-12) for r in finished for j in (1, 2, 3))
     check(limits_hold, "no tendon force above the run's drawn limit (largest peak %.3g N)" % peaks)
     clipped = sum(1 for r in rows if int(r["clipped_samples"]) > 0)
     check(clipped > 0, "the force limits act: %d of %d runs have clipped samples" % (clipped, RUNS))

@@ -99,6 +99,10 @@ TEST_CASE(
   // Noise of 1e308 rad: each measured angle is beyond 2 pi (absurd) or
   // overflows to +-inf (non-finite) -- both must fault.
   o.measurement.angle_noise_std_rad = 1e308;
+  // Every sample faults; the run must go on to show that the plant is never
+  // driven by a non-finite torque (the stop after too many faults is
+  // tested with the divergence bounds).
+  o.divergence.max_consecutive_faults = 0;
   REQUIRE(sim::ScenarioOptions::validate(o).ok());
   long rows = 0, non_finite = 0;
   const sim::ScenarioResult result = sim::runScenario(o, [&](const sim::TraceRow& r) {

@@ -14,6 +14,7 @@
 
 #include "fingersmc/controllers.hpp"
 #include "fingersmc/reference.hpp"
+#include "fingersmc/sim/divergence.hpp"
 #include "fingersmc/sim/measurement.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/tendons.hpp"
@@ -82,6 +83,8 @@ struct ScenarioOptions {
   bool drive_through_tendons = false;
   /// Sensor model between plant and controller. Default: perfect.
   MeasurementOptions measurement{};
+  /// When the run counts as diverged and stops (DivergenceError).
+  DivergenceOptions divergence{};
   /// Largest sample count accepted (a guard against a mistyped dt).
   /// Default 100 million.
   long max_samples = 100000000;
@@ -139,13 +142,15 @@ struct ScenarioResult {
 using RowSink = std::function<void(const TraceRow&)>;
 
 /// Runs the loop and stores every row. Throws std::invalid_argument (the
-/// message names each bad field, see ScenarioOptions::validate) or
-/// SimulationError (integrator failure: flag, time, state).
+/// message names each bad field, see ScenarioOptions::validate),
+/// SimulationError (integrator failure: flag, time, state) or its subclass
+/// DivergenceError (the run left the bounds of options.divergence).
 ScenarioResult runScenario(const ScenarioOptions& options);
 
 /// Runs the loop and hands each row to `sink` instead of storing it
 /// (result.rows stays empty): for long runs and for writing as it goes.
-/// The sink may throw; the exception propagates.
+/// The sink may throw; the exception propagates. On a DivergenceError the
+/// sink has received every row up to the sample that diverged.
 ScenarioResult runScenario(const ScenarioOptions& options, const RowSink& sink);
 
 /// Tracking errors e = th_r - th in degrees and peak tendon forces.
