@@ -143,3 +143,69 @@ TEST_CASE("a scenario reports a bad gain under the controller's field prefix") {
 TEST_CASE("enum fields have a name for every value they take by default") {
   forEachType(ControllerTypes<double>{}, [](auto tag) { checkEnumNamesOf<typename decltype(tag)::type>(); });
 }
+
+namespace {
+/// Changes a field to a value other than its default (and representable in float).
+template <class T>
+void perturb(T& v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    v = !v;
+  } else if constexpr (std::is_enum_v<T>) {
+    for (const auto& e : EnumNames<T>::entries) {
+      if (e.value != v) {
+        v = e.value;
+        break;
+      }
+    }
+  } else if constexpr (std::is_floating_point_v<T>) {
+    v = v * T(1.5) + T(0.25);
+  } else {
+    v = v * 1.5 + T::Constant(0.25);
+  }
+}
+
+template <class From, class To>
+void checkCastValue(const From& want, const To& got, const char* field) {
+  INFO("field " << field);
+  if constexpr (std::is_floating_point_v<To>) {
+    CHECK(got == static_cast<To>(want));
+  } else if constexpr (std::is_same_v<To, bool> || std::is_enum_v<To>) {
+    CHECK(got == want);
+  } else {
+    CHECK(got == want.template cast<typename To::Scalar>());
+  }
+}
+
+template <class C, class F, std::size_t... I>
+void checkCastFields(const typename C::Options& d, const typename F::Options& c, std::index_sequence<I...>) {
+  const auto f = ControllerTraits<C>::tunables();
+  const auto g = ControllerTraits<F>::tunables();
+  (checkCastValue(d.*(std::get<I>(f).member), c.*(std::get<I>(g).member), std::get<I>(f).field), ...);
+  const bool same_names = ((std::string(std::get<I>(f).field) == std::get<I>(g).field) && ...);
+  CHECK(same_names);
+}
+
+template <class C>
+void checkCastOf() {
+  using Options = typename C::Options;
+  using F = typename RebindScalar<C, float>::type;
+  Options d{};
+  d.dt_s = 0.0005;
+  d.model.mass_kg *= 1.25;
+  d.safety.max_abs_rate_rad_s = 123.0;
+  d.allocation.pretension_N = 0.125;
+  forEachTunable<C>([&](const auto& f) { perturb(d.*f.member); });
+  const typename F::Options c = castControllerOptions<float, C>(d);
+  INFO("controller " << ControllerTraits<C>::kName);
+  CHECK(c.dt_s == static_cast<float>(d.dt_s));
+  CHECK(c.model.mass_kg == d.model.mass_kg.template cast<float>());
+  CHECK(c.safety.max_abs_rate_rad_s == 123.0f);
+  CHECK(c.allocation.pretension_N == 0.125f);
+  constexpr std::size_t n = std::tuple_size_v<decltype(ControllerTraits<C>::tunables())>;
+  checkCastFields<C, F>(d, c, std::make_index_sequence<n>{});
+}
+}  // namespace
+
+TEST_CASE("controller options convert to float field by field, tunable fields included") {
+  forEachType(ControllerTypes<double>{}, [](auto tag) { checkCastOf<typename decltype(tag)::type>(); });
+}

@@ -393,3 +393,43 @@ TEST_CASE("divergence bounds are validated by name") {
   CHECK(describe(ScenarioOptions::validate(o)).find("max_consecutive_faults") == std::string::npos);
   CHECK(describe(ScenarioOptions::validate(o)).find("divergence.max_abs_angle_rad") != std::string::npos);
 }
+
+TEST_CASE("a float controller sees the state rounded to float and drives the double plant") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.duration_s = 0.6;
+  const ScenarioResult dbl = runScenario(o);
+  o.controller_scalar = ControllerScalar::float32;
+  REQUIRE(ScenarioOptions::validate(o).ok());
+  const ScenarioResult flt = runScenario(o);
+  // Replay: a float controller built here by hand from the paper defaults,
+  // fed the trace's true state rounded to float, gives the trace's u bit
+  // for bit (a perfect sensor; the runner rounds exactly so).
+  fingersmc::SlidingModeController<float>::Options fo;
+  fo.model = o.plant.params.cast<float>();
+  fingersmc::SlidingModeController<float> c(fo);
+  c.reset(flt.rows.front().theta.cast<float>());
+  long differing = 0;
+  for (const TraceRow& row : flt.rows) {
+    const auto ref = o.reference.evaluate(row.t_s);
+    const JointState<float> x{row.theta.cast<float>(), row.omega.cast<float>()};
+    const fingersmc::ReferenceSample<float> r{ref.theta.cast<float>(), ref.omega.cast<float>(),
+                                              ref.alpha.cast<float>()};
+    differing += c.step(x, r).cast<double>() == row.u ? 0 : 1;
+  }
+  CHECK(differing == 0);
+  // float against double: the same run to float precision, but not the
+  // same numbers (so the float path is really taken).
+  const TrackingSummary sd = summarize(dbl, o.plant.fault.time_s), sf = summarize(flt, o.plant.fault.time_s);
+  CHECK((sd.max_error_deg - sf.max_error_deg).cwiseAbs().maxCoeff() < 1e-3);
+  CHECK(dbl.rows.back().theta != flt.rows.back().theta);
+}
+
+TEST_CASE("a float controller's options are validated in float") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.dt_s = 1e-46;  // a positive double that is 0 in float
+  o.duration_s = 1e-44;
+  o.max_samples = 1000;
+  REQUIRE(describe(ScenarioOptions::validate(o)).find("smc.dt_s") == std::string::npos);
+  o.controller_scalar = ControllerScalar::float32;
+  CHECK(describe(ScenarioOptions::validate(o)).find("smc.dt_s") != std::string::npos);
+}

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "fingersmc/computed_torque.hpp"
 #include "fingersmc/model_sliding_mode.hpp"
@@ -85,6 +86,16 @@ struct EnumNames<FilterStart> {
   static constexpr Entry entries[] = {{FilterStart::gravity, "gravity"}, {FilterStart::zero, "zero"}};
 };
 
+template <>
+struct EnumNames<FilterDiscretization> {
+  struct Entry {
+    FilterDiscretization value;
+    const char* name;
+  };
+  static constexpr Entry entries[] = {{FilterDiscretization::zero_order_hold, "zoh"},
+                                      {FilterDiscretization::backward_euler, "backward-euler"}};
+};
+
 /// What the rest of the library knows of a controller (specialized below).
 template <class Controller>
 struct ControllerTraits;
@@ -112,7 +123,12 @@ struct ControllerTraits<SlidingModeController<Scalar>> {
         TunableField<Options, FilterStart>{"init-ueq", "filter_start", "filter start", &Options::filter_start,
                                            "", FieldDomain::any,
                                            "Start of the filter state u_eq_hat and u_-1: G(theta(0)) of the "
-                                           "controller's model, or 0 (spec 7)"});
+                                           "controller's model, or 0 (spec 7)"},
+        TunableField<Options, FilterDiscretization>{
+            "filter-discretization", "discretization", "filter", &Options::discretization, "",
+            FieldDomain::any,
+            "Discretization of the equivalent-control filter: exact zero-order hold (spec 5) or backward "
+            "Euler"});
   }
 };
 
@@ -201,10 +217,60 @@ struct ControllerForOptions<O, TypeList<C, Rest...>> {
                                   typename ControllerForOptions<O, TypeList<Rest...>>::type>;
 };
 
+/// The same controller in another scalar type (SlidingModeController<float>
+/// for SlidingModeController<double>).
+template <class C, class To>
+struct RebindScalar;
+template <template <class> class C, class From, class To>
+struct RebindScalar<C<From>, To> {
+  using type = C<To>;
+};
+
 /// Calls f(field) for each tunable field of controller C, in order.
 template <class C, class F>
 constexpr void forEachTunable(F&& f) {
   std::apply([&](const auto&... field) { (f(field), ...); }, ControllerTraits<C>::tunables());
+}
+
+namespace detail {
+template <class From, class To>
+void castValue(const From& from, To& to) {
+  if constexpr (std::is_floating_point_v<To>) {
+    to = static_cast<To>(from);
+  } else if constexpr (std::is_same_v<To, bool> || std::is_enum_v<To>) {
+    to = from;
+  } else {
+    to = from.template cast<typename To::Scalar>();
+  }
+}
+
+template <class C, class ToC, std::size_t... I>
+void castTunables(const typename C::Options& from, typename ToC::Options& to, std::index_sequence<I...>) {
+  const auto f = ControllerTraits<C>::tunables();
+  const auto g = ControllerTraits<ToC>::tunables();
+  (castValue(from.*(std::get<I>(f).member), to.*(std::get<I>(g).member)), ...);
+}
+}  // namespace detail
+
+/// C's options in the scalar type To: the fields every controller has
+/// (dt_s, model, safety, allocation) and its tunable fields, converted
+/// value by value (rounding to nearest). A controller whose Options hold a
+/// field that is neither must list it as tunable, or it keeps its default.
+template <class To, class C>
+typename RebindScalar<C, To>::type::Options castControllerOptions(const typename C::Options& from) {
+  using ToC = typename RebindScalar<C, To>::type;
+  typename ToC::Options to{};
+  detail::castValue(from.dt_s, to.dt_s);
+  to.model = from.model.template cast<To>();
+  detail::castValue(from.safety.max_abs_angle_rad, to.safety.max_abs_angle_rad);
+  detail::castValue(from.safety.max_abs_rate_rad_s, to.safety.max_abs_rate_rad_s);
+  detail::castValue(from.safety.max_abs_torque_Nm, to.safety.max_abs_torque_Nm);
+  detail::castValue(from.allocation.pretension_N, to.allocation.pretension_N);
+  detail::castValue(from.allocation.max_flexor_N, to.allocation.max_flexor_N);
+  detail::castValue(from.allocation.max_extensor_N, to.allocation.max_extensor_N);
+  constexpr std::size_t n = std::tuple_size_v<decltype(ControllerTraits<C>::tunables())>;
+  detail::castTunables<C, ToC>(from, to, std::make_index_sequence<n>{});
+  return to;
 }
 
 }  // namespace fingersmc

@@ -24,6 +24,16 @@ const char* controllerName(const ControllerOptions& o) noexcept {
       o);
 }
 
+const char* toString(ControllerScalar s) noexcept {
+  switch (s) {
+    case ControllerScalar::float64:
+      return "double";
+    case ControllerScalar::float32:
+      return "float";
+  }
+  return "unknown";
+}
+
 std::optional<ControllerOptions> controllerOptionsNamed(std::string_view name) {
   std::optional<ControllerOptions> found;
   forEachType(ControllerTypes<double>{}, [&](auto tag) {
@@ -90,9 +100,17 @@ struct VariantOf<TypeList<C...>> {
   using type = std::variant<C...>;
 };
 
-/// The controllers a run can hold; std::visit dispatches without virtual
-/// calls (no virtual function on the control path).
-using AnyController = VariantOf<ControllerTypes<double>>::type;
+template <class A, class B>
+struct Concat;
+template <class... A, class... B>
+struct Concat<TypeList<A...>, TypeList<B...>> {
+  using type = TypeList<A..., B...>;
+};
+
+/// The controllers a run can hold, in double and in float; std::visit
+/// dispatches without virtual calls (no virtual function on the control
+/// path).
+using AnyController = VariantOf<Concat<ControllerTypes<double>, ControllerTypes<float>>::type>::type;
 
 /// The controller whose options `Options` are.
 template <class Options>
@@ -102,9 +120,46 @@ AnyController makeController(const ScenarioOptions& o) {
   return std::visit(
       [&](const auto& own) {
         using C = ControllerOf<std::decay_t<decltype(own)>>;
+        using F = typename RebindScalar<C, float>::type;
+        switch (o.controller_scalar) {
+          case ControllerScalar::float64:
+            break;
+          case ControllerScalar::float32:
+            return AnyController(std::in_place_type<F>,
+                                 castControllerOptions<float, C>(effectiveOptions(o, own)));
+        }
         return AnyController(std::in_place_type<C>, effectiveOptions(o, own));
       },
       o.controller);
+}
+
+/// One controller step on the measured state (in the controller's own
+/// scalar type: a float controller sees the state rounded to float, as
+/// firmware does), its outputs put into the row and the counters.
+template <class C>
+JointVector<double> stepController(C& c, long k, const JointState<double>& seen,
+                                   const ReferenceSample<double>& ref,
+                                   const JointVector<double>& comparison_lambda, TraceRow& row,
+                                   ScenarioResult& result) {
+  using S = typename std::decay_t<decltype(c.u())>::Scalar;
+  const JointState<S> x{seen.theta.template cast<S>(), seen.omega.template cast<S>()};
+  const ReferenceSample<S> r{ref.theta.template cast<S>(), ref.omega.template cast<S>(),
+                             ref.alpha.template cast<S>()};
+  if (k == 0) c.reset(x.theta);
+  TendonForces<S> forces;
+  const JointVector<double> u = c.step(x, r, forces).template cast<double>();
+  row.forces.flexor = forces.flexor.template cast<double>();
+  row.forces.extensor = forces.extensor.template cast<double>();
+  if constexpr (ControllerTraits<C>::kHasSlidingVariable) {
+    row.sigma = c.sigma().template cast<double>();
+  } else {
+    // No sliding variable: spec 5's sigma with the paper's slopes, for comparison.
+    row.sigma = comparison_lambda.cwiseProduct(ref.theta - seen.theta) + (ref.omega - seen.omega);
+  }
+  row.u_eq_hat = c.uEqHat().template cast<double>();
+  if (c.status() == Status::clipped || c.allocationStatus() == Status::clipped) ++result.clipped_samples;
+  result.controller_faults = c.faultCount();
+  return u;
 }
 
 /// Validates the selected controller's effective options under `prefix`;
@@ -120,7 +175,13 @@ void validateController(ValidationReport& r, const ScenarioOptions& o,
   const bool scale_ok = std::isfinite(o.model_scale) && o.model_scale > 0.0;
   c.model = model_reported || !scale_ok ? Params<double>{} : controllerModel(o, own.model);
   const std::string prefix = std::string(ControllerTraits<Controller>::kField) + ".";
-  appendPrefixed(r, Controller::validate(c), prefix.c_str());
+  const ValidationReport own_report = Controller::validate(c);
+  appendPrefixed(r, own_report, prefix.c_str());
+  // In float a valid double option can still fail (a dt that underflows).
+  if (own_report.ok() && o.controller_scalar == ControllerScalar::float32) {
+    using F = typename RebindScalar<Controller, float>::type;
+    appendPrefixed(r, F::validate(castControllerOptions<float, Controller>(c)), prefix.c_str());
+  }
 }
 
 std::string shortest(double v) {
@@ -188,6 +249,8 @@ ValidationReport ScenarioOptions::validate(const ScenarioOptions& o) {
   appendPrefixed(r, fingersmc::validate(o.allocation), "allocation.");
   appendPrefixed(r, MeasurementOptions::validate(o.measurement), "measurement.");
   appendPrefixed(r, DivergenceOptions::validate(o.divergence), "divergence.");
+  if (o.controller_scalar != ControllerScalar::float64 && o.controller_scalar != ControllerScalar::float32)
+    r.add("controller_scalar", -1, "is not a known scalar type", static_cast<double>(o.controller_scalar));
   std::visit(
       [&](const auto& own) {
         validateController<ControllerOf<std::decay_t<decltype(own)>>>(r, o, own, dt_ok);
@@ -229,7 +292,6 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
   plant.reset(x0, 0.0);
 
   long consecutive_faults = 0;
-  bool controller_faulted = false;
   const JointVector<double> comparison_lambda = SlidingModeController<double>::Options{}.lambda_per_s;
   ScenarioResult result;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -239,25 +301,9 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
     const JointState<double>& x = plant.state();
     const JointState<double> seen = sensor.measure(x);
     const ReferenceSample<double> ref = o.reference.evaluate(t_k);
-    JointVector<double> u;
-    std::visit(
-        [&](auto& c) {
-          using C = std::decay_t<decltype(c)>;
-          if (k == 0) c.reset(seen.theta);
-          u = c.step(seen, ref, row.forces);
-          if constexpr (ControllerTraits<C>::kHasSlidingVariable) {
-            row.sigma = c.sigma();
-          } else {
-            // No sliding variable: spec 5's sigma with the paper's slopes, for comparison.
-            row.sigma = comparison_lambda.cwiseProduct(ref.theta - seen.theta) + (ref.omega - seen.omega);
-          }
-          row.u_eq_hat = c.uEqHat();
-          if (c.status() == Status::clipped || c.allocationStatus() == Status::clipped)
-            ++result.clipped_samples;
-          result.controller_faults = c.faultCount();
-          controller_faulted = c.fault();
-        },
-        controller);
+    const JointVector<double> u = std::visit(
+        [&](auto& c) { return stepController(c, k, seen, ref, comparison_lambda, row, result); }, controller);
+    const bool controller_faulted = std::visit([](const auto& c) { return c.fault(); }, controller);
     const Trig<double> trig(x.theta);
     const JointVector<double> input =
         o.drive_through_tendons ? tendonMap(plant_model, trig).jointTorques(row.forces) : u;

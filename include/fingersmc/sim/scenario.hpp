@@ -42,6 +42,16 @@ std::optional<ControllerOptions> controllerOptionsNamed(std::string_view name);
 /// The names of every controller, in ControllerTypes order.
 std::vector<std::string> controllerNames();
 
+/// The scalar type the controller computes in; the plant is always double.
+enum class ControllerScalar : std::uint8_t {
+  float64,  ///< double (default)
+  float32,  ///< float, as on a microcontroller's FPU: the measured state and the
+            ///< reference are rounded to float at every sample, the outputs widened back
+};
+
+/// "double" / "float", the command line's spelling.
+const char* toString(ControllerScalar s) noexcept;
+
 /// One closed-loop run.
 struct ScenarioOptions {
   /// Reference trajectory (spec 6). Default: a zero polynomial (hold 0);
@@ -60,6 +70,9 @@ struct ScenarioOptions {
   /// (see controller_model_from_plant) and the allocation by the
   /// scenario's allocation.
   ControllerOptions controller{};
+  /// The controller's scalar type (its options are converted to it).
+  /// Default double.
+  ControllerScalar controller_scalar = ControllerScalar::float64;
   /// The controller's model is a copy of plant.params (spec 7: "controller
   /// model equal to the plant's") when true (default); when false, the
   /// controller's own Options::model is used. Either way it is
