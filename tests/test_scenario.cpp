@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -432,4 +433,50 @@ TEST_CASE("a float controller's options are validated in float") {
   REQUIRE(describe(ScenarioOptions::validate(o)).find("smc.dt_s") == std::string::npos);
   o.controller_scalar = ControllerScalar::float32;
   CHECK(describe(ScenarioOptions::validate(o)).find("smc.dt_s") != std::string::npos);
+}
+
+TEST_CASE("an external controller in the loop gives the trace of the same controller inside") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.duration_s = 0.6;
+  const ScenarioResult inside = runScenario(o);
+  // The paper's controller, stepped by hand as a firmware target would.
+  fingersmc::SlidingModeController<double>::Options so;
+  so.model = o.plant.params;
+  fingersmc::SlidingModeController<double> c(so);
+  std::vector<long> ticks;
+  const auto external = [&](long k, const JointState<double>& x,
+                            const fingersmc::ReferenceSample<double>& ref) {
+    ticks.push_back(k);
+    if (k == 0) c.reset(x.theta);
+    ExternalStep out;
+    out.u = c.step(x, ref, out.forces);
+    out.sigma = c.sigma();
+    out.u_eq_hat = c.uEqHat();
+    out.fault = c.fault();
+    return out;
+  };
+  std::vector<TraceRow> rows;
+  const ScenarioResult outside = runScenario(
+      o, [&rows](const TraceRow& r) { rows.push_back(r); }, external);
+  REQUIRE(rows.size() == inside.rows.size());
+  REQUIRE(static_cast<long>(ticks.size()) == outside.row_count);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    CHECK(ticks[k] == static_cast<long>(k));
+    CHECK(rows[k].theta == inside.rows[k].theta);
+    CHECK(rows[k].u == inside.rows[k].u);
+    CHECK(rows[k].forces.flexor == inside.rows[k].forces.flexor);
+    CHECK(rows[k].sigma == inside.rows[k].sigma);
+  }
+  CHECK(outside.stats.steps == inside.stats.steps);
+  // A failing link ends the run: the exception propagates after the rows so far.
+  long delivered = 0;
+  const auto broken = [&](long k, const JointState<double>& x,
+                          const fingersmc::ReferenceSample<double>& ref) {
+    if (k == 5) throw std::runtime_error("link lost at sample 5");
+    return external(k, x, ref);
+  };
+  CHECK_THROWS_WITH(runScenario(
+                        o, [&delivered](const TraceRow&) { ++delivered; }, broken),
+                    "link lost at sample 5");
+  CHECK(delivered == 5);
 }

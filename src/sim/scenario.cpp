@@ -274,12 +274,20 @@ long sampleCount(const ScenarioOptions& o) noexcept {
   return n < 1 ? 1 : n;
 }
 
-ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
+namespace {
+
+/// The sampled loop; `step(k, measured, reference, row, result)` computes
+/// u_k (and fills the row's controller columns), then returns whether the
+/// controller rejected the measurement.
+void requireValid(const ScenarioOptions& o) {
   const ValidationReport r = ScenarioOptions::validate(o);
   if (!r.ok()) throw std::invalid_argument("invalid scenario: " + describe(r));
+}
+
+template <class Step>
+ScenarioResult runLoop(const ScenarioOptions& o, const RowSink& sink, Step&& step) {
   const long n_samples = sampleCount(o);
 
-  AnyController controller = makeController(o);
   Plant plant(o.plant);
   const Model<double> plant_model(o.plant.params);  // tip position and R(th) of the real finger
   Sensor sensor(o.measurement);
@@ -292,7 +300,6 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
   plant.reset(x0, 0.0);
 
   long consecutive_faults = 0;
-  const JointVector<double> comparison_lambda = SlidingModeController<double>::Options{}.lambda_per_s;
   ScenarioResult result;
   const auto wall_start = std::chrono::steady_clock::now();
   TraceRow row;
@@ -301,9 +308,8 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
     const JointState<double>& x = plant.state();
     const JointState<double> seen = sensor.measure(x);
     const ReferenceSample<double> ref = o.reference.evaluate(t_k);
-    const JointVector<double> u = std::visit(
-        [&](auto& c) { return stepController(c, k, seen, ref, comparison_lambda, row, result); }, controller);
-    const bool controller_faulted = std::visit([](const auto& c) { return c.fault(); }, controller);
+    JointVector<double> u;
+    const bool controller_faulted = step(k, seen, ref, row, result, u);
     const Trig<double> trig(x.theta);
     const JointVector<double> input =
         o.drive_through_tendons ? tendonMap(plant_model, trig).jointTorques(row.forces) : u;
@@ -329,6 +335,43 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
   result.stats = plant.stats();
   result.simulated_time_s = static_cast<double>(n_samples) * o.dt_s;
   return result;
+}
+
+}  // namespace
+
+ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
+  requireValid(o);
+  AnyController controller = makeController(o);
+  const JointVector<double> comparison_lambda = SlidingModeController<double>::Options{}.lambda_per_s;
+  return runLoop(o, sink,
+                 [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref,
+                     TraceRow& row, ScenarioResult& result, JointVector<double>& u) {
+                   return std::visit(
+                       [&](auto& c) {
+                         u = stepController(c, k, seen, ref, comparison_lambda, row, result);
+                         return c.fault();
+                       },
+                       controller);
+                 });
+}
+
+ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink,
+                           const ExternalController& external) {
+  requireValid(o);
+  std::uint32_t faults = 0;
+  return runLoop(o, sink,
+                 [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref,
+                     TraceRow& row, ScenarioResult& result, JointVector<double>& u) {
+                   const ExternalStep out = external(k, seen, ref);
+                   u = out.u;
+                   row.sigma = out.sigma;
+                   row.u_eq_hat = out.u_eq_hat;
+                   row.forces = out.forces;
+                   faults += out.fault ? 1u : 0u;
+                   result.controller_faults = faults;
+                   if (out.clipped) ++result.clipped_samples;
+                   return out.fault;
+                 });
 }
 
 ScenarioResult runScenario(const ScenarioOptions& o) {

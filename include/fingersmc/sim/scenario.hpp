@@ -166,6 +166,30 @@ ScenarioResult runScenario(const ScenarioOptions& options);
 /// sink has received every row up to the sample that diverged.
 ScenarioResult runScenario(const ScenarioOptions& options, const RowSink& sink);
 
+/// What a controller outside this process (firmware on a target, reached
+/// over a link) computed for one sample.
+struct ExternalStep {
+  JointVector<double> u = JointVector<double>::Zero();         ///< u_k [N m]
+  JointVector<double> sigma = JointVector<double>::Zero();     ///< its sigma_k (the trace's column)
+  JointVector<double> u_eq_hat = JointVector<double>::Zero();  ///< its u_eq_hat_k [N m]
+  TendonForces<double> forces{};                               ///< its allocated tendon forces [N]
+  bool fault = false;                                          ///< it rejected the measurement
+  bool clipped = false;                                        ///< a torque or force limit was active
+};
+
+/// Called once per sample k, in order, with the measured state and the
+/// reference at t_k; returns what the external controller computed. It
+/// may throw (a link failure ends the run; the exception propagates).
+using ExternalController = std::function<ExternalStep(long k, const JointState<double>& measured,
+                                                      const ReferenceSample<double>& ref)>;
+
+/// runScenario() with the controller outside: `external` replaces the
+/// controller that options.controller names (whose options then only
+/// describe it: validated, not run). Everything else, the plant, sensor,
+/// tendons, divergence bounds and rows, is as in runScenario().
+ScenarioResult runScenario(const ScenarioOptions& options, const RowSink& sink,
+                           const ExternalController& external);
+
 /// Tracking errors e = th_r - th in degrees and peak tendon forces.
 struct TrackingSummary {
   JointVector<double> max_error_deg = JointVector<double>::Zero();              ///< max |e| over all rows
