@@ -1,5 +1,6 @@
-# finger_sweep: the Monte Carlo robustness sweep (issue 5). Needs the
-# simulator and the reference reader.
+# finger_sweep: the Monte Carlo robustness sweep, its journal (--resume),
+# its slices (--shard) and their merge. Needs the simulator and the
+# reference reader.
 if(NOT TARGET fingersmc::sim OR NOT TARGET fingersmc::io)
   message(STATUS "finger_sweep: skipped (fingersmc::sim or fingersmc::io not built)")
   return()
@@ -11,7 +12,13 @@ add_executable(finger_sweep
   main.cpp
   sweep_options.cpp
   sweep_runner.cpp
-  sweep_csv.cpp)
+  sweep_csv.cpp
+  sweep_identity.cpp
+  sweep_interrupt.cpp
+  sweep_journal.cpp
+  sweep_merge.cpp
+  sweep_resume.cpp
+  sweep_shard_file.cpp)
 target_link_libraries(finger_sweep PRIVATE fingersmc::sim fingersmc::io CLI11::CLI11 Threads::Threads fingersmc_warnings fingersmc_cli_text)
 target_compile_definitions(finger_sweep PRIVATE
   FINGERSMC_VERSION="${PROJECT_VERSION}"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sweep_csv.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace finger_sweep {
 namespace {
@@ -104,6 +106,46 @@ std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controlle
   return s;
 }
 
+bool digestCsvRow(const std::string& row, RowDigest& out) {
+  // Column positions from the header, so that they follow any change.
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v(1);
+    for (char c : csvHeader()) {
+      if (c == ',') {
+        v.emplace_back();
+      } else {
+        v.back() += c;
+      }
+    }
+    return v;
+  }();
+  std::vector<std::string> f(1);
+  for (char c : row) {
+    if (c == ',') {
+      f.emplace_back();
+    } else {
+      f.back() += c;
+    }
+  }
+  if (f.size() != names.size()) return false;
+  auto field = [&](const std::string& name) -> const std::string& {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return f[i];
+    }
+    return f[0];  // not reached: every name asked for is in the header
+  };
+  out.ok = field("status") == "ok";
+  out.within_bounds = field("within_bounds") == "1";
+  for (int i = 0; i < fingersmc::kJoints; ++i) {
+    const std::string& t = field("max_error_deg_" + std::to_string(i + 1));
+    double v = 0.0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (r.ec != std::errc() && t != "nan") return false;
+    out.max_error_deg(i) = v;
+  }
+  return true;
+}
+
 AtomicOutputFile::~AtomicOutputFile() {
   if (file_ != nullptr) {
     std::fclose(file_);
@@ -112,26 +154,36 @@ AtomicOutputFile::~AtomicOutputFile() {
   g_temp_path[0] = '\0';
 }
 
-void AtomicOutputFile::open(const std::string& path) {
+void AtomicOutputFile::open(const std::string& path, const std::string& what) {
   std::error_code ec;
   const fs::path p(path);
-  if (fs::is_directory(p, ec)) throw UsageError("--out: '" + path + "' is a directory");
+  if (fs::is_directory(p, ec)) throw UsageError(what + ": '" + path + "' is a directory");
   const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
   if (!fs::is_directory(folder, ec)) {
-    throw UsageError("--out: the folder '" + folder.string() + "' does not exist");
+    throw UsageError(what + ": the folder '" + folder.string() + "' does not exist");
   }
   path_ = path;
   temp_path_ = path + ".tmp." + std::to_string(::getpid());
   file_ = std::fopen(temp_path_.c_str(), "wb");
   if (file_ == nullptr) {
     const int err = errno;
-    throw UsageError("--out: cannot write in '" + folder.string() + "': " + std::strerror(err));
+    throw UsageError(what + ": cannot write in '" + folder.string() + "': " + std::strerror(err));
   }
   if (temp_path_.size() < sizeof g_temp_path) {
     std::memcpy(g_temp_path, temp_path_.c_str(), temp_path_.size() + 1);
     std::signal(SIGINT, removeTempAndExit);
     std::signal(SIGTERM, removeTempAndExit);
   }
+}
+
+void AtomicOutputFile::append(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), file_) == text.size()) return;
+  const int err = errno;
+  std::fclose(file_);
+  file_ = nullptr;
+  std::remove(temp_path_.c_str());
+  g_temp_path[0] = '\0';
+  throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(err));
 }
 
 void AtomicOutputFile::commit(const std::string& text) {
@@ -150,6 +202,15 @@ void AtomicOutputFile::commit(const std::string& text) {
     const int rerr = errno;
     std::remove(temp_path_.c_str());
     throw std::runtime_error("cannot rename '" + temp_path_ + "' to '" + path_ + "': " + std::strerror(rerr));
+  }
+  // Best effort: a folder that cannot be opened or synced (some network
+  // file systems) still has the file, only its durability is unknown.
+  const fs::path p(path_);
+  const std::string folder = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
   }
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The sweep's summary CSV (issue 5): the header, one row per run with
-// numbers in shortest round-trip form (std::to_chars, the same text on
-// every platform), and a file that appears only when complete.
+// The sweep's summary CSV: the header, one row per run with numbers in
+// shortest round-trip form (std::to_chars, the same text on every
+// platform, so that a file can be compared byte for byte and rebuilt from
+// journaled rows), and a file that appears only when complete.
 #pragma once
 
 #include <cstdio>
@@ -18,6 +19,17 @@ std::string csvHeader();
 /// One run as a CSV row (no newline).
 std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controller);
 
+/// What the summary on stdout needs of a row.
+struct RowDigest {
+  bool ok = false;             ///< status "ok"
+  bool within_bounds = false;  ///< the within_bounds column
+  fingersmc::JointVector<double> max_error_deg = fingersmc::JointVector<double>::Zero();
+};
+
+/// Reads the digest back from a row of csvRow() (journaled rows are text):
+/// the numbers round-trip exactly. False when the row has too few fields.
+bool digestCsvRow(const std::string& row, RowDigest& out);
+
 /// A file written to a temporary name next to its destination and renamed
 /// there by commit(): a failed or interrupted sweep leaves no partial file
 /// and keeps an earlier one. The temporary file is created by open(), before
@@ -30,12 +42,17 @@ class AtomicOutputFile {
   AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
 
   /// Checks the destination (not a directory, its folder exists) and
-  /// creates the temporary file. Throws UsageError naming --out.
-  void open(const std::string& path);
-  /// Writes the whole text, flushes, closes and renames onto the
-  /// destination. Throws std::runtime_error when writing fails (the
-  /// temporary file is removed).
-  void commit(const std::string& text);
+  /// creates the temporary file. Throws UsageError naming `what` (the flag
+  /// or argument that gave the path).
+  void open(const std::string& path, const std::string& what = "--out");
+  /// Writes text to the temporary file. Throws std::runtime_error when
+  /// writing fails (the temporary file is removed).
+  void append(const std::string& text);
+  /// Appends the text, flushes, syncs, closes and renames onto the
+  /// destination, then syncs the folder, so that the new name is on the
+  /// disk before anything it replaces (a journal) is removed. Throws
+  /// std::runtime_error when writing fails (the temporary file is removed).
+  void commit(const std::string& text = {});
 
  private:
   std::string path_;

@@ -85,6 +85,16 @@ const Key kKeys[] = {
      "Error bounds [deg] for the within_bounds column: max |error| over the run at MCP,PIP,DIP, > 0. "
      "Default: 0.1,0.8,0.8 (the paper's, section 4)"},
     {"quiet", "", "Print no summary (errors still go to stderr)"},
+    // Interruption and batch schedulers (sweep_journal.hpp, sweep_shard.hpp).
+    {"resume", "",
+     "Continue an interrupted sweep from the journal next to --out (OUT.journal), given the same flags: "
+     "journaled runs are kept, the others run, and the file is the one an uninterrupted sweep writes. No "
+     "journal: the sweep starts from its first run; --out complete and no journal: nothing to do (exit 0)"},
+    {"shard", "K/N",
+     "Run slice K (0..N-1) of N of the sweep's runs, N <= --runs: contiguous runs, slice sizes within one "
+     "of each other. The file starts with a '# finger_sweep shard' line naming the sweep and the slice; "
+     "'finger_sweep merge OUT SHARD...' joins the slices into the one-machine file. Default: the whole "
+     "sweep"},
 };
 
 const char* kHelpFooter = R"(
@@ -107,9 +117,22 @@ OUTPUT
 PROGRESS
   On a terminal, stderr shows the runs done and the time left.
 
+JOURNAL, RESUME AND SHARDS
+  Each finished run is appended to OUT.journal (a header naming the sweep,
+  then one checksummed record per run, synced to disk about once a second),
+  removed when the file is written. SIGINT or SIGTERM stops the sweep: the
+  runs under way are dropped, the journal is kept, and the same command with
+  --resume continues it. A journal of other flags or another seed is refused
+  with the flag that differs; a torn or damaged last record is dropped and
+  its run redone; damage before the last record is refused. Without
+  --resume an existing journal is refused, so that no finished run is lost.
+  'finger_sweep merge OUT SHARD...' (see 'finger_sweep merge --help') joins
+  the --shard files of one sweep, checking that they tile it.
+
 EXIT STATUS
   0 success (runs whose integrator failed are rows with their status), 2 bad
-  input (one line on stderr naming the flag or file), 1 writing failed.
+  input (one line on stderr naming the flag or file), 1 writing failed, 130
+  or 143 stopped by SIGINT or SIGTERM (the journal kept).
 )";
 
 [[noreturn]] void fail(const std::string& flag, const std::string& problem) {
@@ -199,6 +222,21 @@ Enum parseChoice(const std::string& flag, const std::string& text,
     names += c.first;
   }
   fail(flag, "expected one of " + names + " (got " + cli::quoted(t) + ")");
+}
+
+/// --shard K/N against --runs (every slice must hold a run).
+Shard parseShard(const std::string& text, long runs) {
+  const std::string t = cli::trimmed(text);
+  const std::size_t slash = t.find('/');
+  if (slash == std::string::npos) fail("shard", "expected K/N, e.g. 0/4 (got " + cli::quoted(t) + ")");
+  Shard s;
+  s.count = parseWhole<long>("shard", t.substr(slash + 1), 1, kMaxRuns);
+  s.index = parseWhole<long>("shard", t.substr(0, slash), 0, s.count - 1);
+  if (s.count > runs) {
+    fail("shard", std::to_string(s.count) + " slices of " + std::to_string(runs) +
+                      (runs == 1 ? " run" : " runs") + " leave some empty (N must be at most --runs)");
+  }
+  return s;
 }
 
 fs::path executableDir() {
@@ -378,6 +416,8 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     }
   }
   out.quiet = given("quiet");
+  out.resume = given("resume");
+  if (const auto* v = get("shard")) out.shard = parseShard(*v, out.runs);
 
   // Run length and total cost (issue 5: refuse an absurd size with the
   // estimate). The ratio is checked in double first: a tiny dt overflows.
@@ -396,14 +436,16 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     fail(len_flag, m.str());
   }
   const double cost = out.integrator == sim::Integrator::erk ? kSampleCostErk_s : kSampleCostCvode_s;
-  const double hours = static_cast<double>(out.runs) * (per_run + 1.0) * cost / out.threads / 3600.0;
+  const long runs_here = runsOfProcess(out.first_run, out.runs, out.shard).count;
+  const double hours = static_cast<double>(runs_here) * (per_run + 1.0) * cost / out.threads / 3600.0;
   if (hours > kMaxEstimatedHours) {
     std::ostringstream m;
     m.precision(3);
-    m << out.runs << " runs of " << per_run << " samples would take about " << hours << " h on "
+    m << runs_here << " runs of " << per_run << " samples would take about " << hours << " h on "
       << out.threads << (out.threads == 1 ? " thread" : " threads") << " (at about " << cost * 1e6
       << " us per sample with " << integratorName(out.integrator) << "); the limit is " << kMaxEstimatedHours
-      << " h: split the sweep with --first-run";
+      << " h: split the sweep with --shard K/N (joined by finger_sweep merge); an interrupted "
+         "sweep continues with --resume";
     fail(given("runs") ? "runs" : len_flag, m.str());
   }
   if (out.first_run > std::numeric_limits<long>::max() - out.runs) fail("first-run", "too large for --runs");

@@ -11,6 +11,7 @@
 
 #include "fingersmc/sim/scenario.hpp"
 #include "random_draws.hpp"
+#include "sweep_shard.hpp"
 
 namespace finger_sweep {
 
@@ -41,6 +42,9 @@ struct SweepOptions {
   /// The paper's error bounds (section 4): MCP 0.1 deg, PIP and DIP 0.8 deg.
   fingersmc::JointVector<double> bounds_deg{0.1, 0.8, 0.8};
   bool quiet = false;  ///< no summary on stdout
+  // Interruption and batch schedulers (sweep_journal.hpp, sweep_shard.hpp).
+  bool resume = false;  ///< --resume: continue from the journal next to out_path
+  Shard shard{};        ///< --shard K/N: run one slice of the sweep (count 0: all of it)
 };
 
 /// What parseCommandLine() asks main to do.
@@ -54,7 +58,7 @@ inline constexpr long long kMaxSamplesPerRun = 10'000'000;
 inline constexpr double kSampleCostErk_s = 20e-6;
 inline constexpr double kSampleCostCvode_s = 40e-6;
 /// A sweep estimated to take longer than this is refused with the estimate
-/// (split it with --first-run) rather than left to run silently [h].
+/// (split it with --shard) rather than left to run silently [h].
 inline constexpr double kMaxEstimatedHours = 24.0;
 /// The largest number of runs (the rows are kept in memory until written).
 inline constexpr long kMaxRuns = 10'000'000;

@@ -36,8 +36,8 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   o.plant.fault.mu_Nm = draw.fault_mu_Nm;
   o.plant.fault.time_s = draw.fault_time_s;
 
-  // The controller believes in a perturbed copy of the plant (issue 5).
-  // A longer link keeps its shape: its centre of mass and tendon
+  // The controller believes in a perturbed copy of the plant: the sweep
+  // measures robustness to model error. A longer link keeps its shape: its centre of mass and tendon
   // attachment move out with it (they stay inside the link).
   fingersmc::Params<double> model = o.plant.params;
   model.mass_kg = model.mass_kg.cwiseProduct(draw.mass_scale);
@@ -67,8 +67,15 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   return o;
 }
 
-SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference,
-                long run) {
+namespace {
+
+/// Thrown by a run's row sink when the sweep is asked to stop; not a
+/// std::exception, so that runOne's handlers do not make it a row status.
+struct RunAbandoned {};
+
+SweepRow runOneUnlessStopped(const SweepOptions& options,
+                             const fingersmc::PolynomialReference<double>& reference, long run,
+                             const std::atomic<bool>* stop) {
   SweepRow row;
   row.run = run;
   row.draw = drawRun(options.ranges, options.seed, static_cast<std::uint64_t>(run));
@@ -77,7 +84,12 @@ SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReferenc
   try {
     const sim::ScenarioOptions o = scenarioForRun(options, reference, row.draw);
     sim::TrackingAccumulator acc(fault_time);
-    const sim::ScenarioResult result = sim::runScenario(o, [&acc](const sim::TraceRow& r) { acc.add(r); });
+    // The stop flag is read once a sample: a long run ends within a sample
+    // of Ctrl-C instead of running to its end.
+    const sim::ScenarioResult result = sim::runScenario(o, [&acc, stop](const sim::TraceRow& r) {
+      if (stop != nullptr && stop->load(std::memory_order_relaxed)) throw RunAbandoned{};
+      acc.add(r);
+    });
     row.summary = acc.summary();
     row.controller_faults = result.controller_faults;
     row.clipped_samples = result.clipped_samples;
@@ -101,40 +113,67 @@ SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReferenc
   return row;
 }
 
+}  // namespace
+
+SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference,
+                long run) {
+  return runOneUnlessStopped(options, reference, run, nullptr);
+}
+
 std::vector<SweepRow> runSweep(const SweepOptions& options,
                                const fingersmc::PolynomialReference<double>& reference,
-                               const ProgressFn& progress) {
-  const long n = options.runs;
-  std::vector<SweepRow> rows(static_cast<std::size_t>(n));
+                               const ProgressFn& progress, const SweepHooks& hooks) {
+  // The runs to do, as offsets from first_run.
+  std::vector<long> todo;
+  todo.reserve(static_cast<std::size_t>(options.runs));
+  for (long i = 0; i < options.runs; ++i) {
+    if (hooks.skip.empty() || !hooks.skip[static_cast<std::size_t>(i)]) todo.push_back(i);
+  }
+  const long n = static_cast<long>(todo.size());
+  std::vector<SweepRow> rows(hooks.on_row ? 0 : static_cast<std::size_t>(options.runs));
   std::atomic<long> next{0};
   std::atomic<long> done{0};
+  std::atomic<int> left{0};  // workers still running
   std::mutex mutex;
   std::condition_variable all_done;
+  auto stopped = [&hooks] { return hooks.stop != nullptr && hooks.stop->load(std::memory_order_relaxed); };
   // Work stealing by an atomic counter: runs differ in cost (a fault that
   // sticks takes more steps), so static slices would leave threads idle.
   auto worker = [&]() {
     for (;;) {
-      const long i = next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= n) return;
-      rows[static_cast<std::size_t>(i)] = runOne(options, reference, options.first_run + i);
-      if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == n) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        all_done.notify_all();
+      const long k = next.fetch_add(1, std::memory_order_relaxed);
+      if (k >= n || stopped()) break;
+      const long i = todo[static_cast<std::size_t>(k)];
+      try {
+        SweepRow row = runOneUnlessStopped(options, reference, options.first_run + i, hooks.stop);
+        if (hooks.on_row) {
+          hooks.on_row(std::move(row));
+        } else {
+          rows[static_cast<std::size_t>(i)] = std::move(row);
+        }
+      } catch (const RunAbandoned&) {
+        break;
       }
+      done.fetch_add(1, std::memory_order_acq_rel);
+    }
+    if (left.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      all_done.notify_all();
     }
   };
-  const int threads = static_cast<int>(std::min<long>(options.threads, n));
+  const int threads = static_cast<int>(std::max<long>(1, std::min<long>(options.threads, n)));
   const auto start = std::chrono::steady_clock::now();
   // With a progress report the calling thread only reports and all the
   // runs go to the pool; without, it is one of the workers.
   const int spawned = progress ? threads : threads - 1;
+  left.store(progress ? spawned : spawned + 1);
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(spawned));
   for (int t = 0; t < spawned; ++t) pool.emplace_back(worker);
   if (progress) {
     std::unique_lock<std::mutex> lock(mutex);
     while (!all_done.wait_for(lock, std::chrono::milliseconds(250),
-                              [&] { return done.load(std::memory_order_acquire) == n; })) {
+                              [&] { return left.load(std::memory_order_acquire) == 0; })) {
       const std::chrono::duration<double> el = std::chrono::steady_clock::now() - start;
       progress(done.load(std::memory_order_acquire), n, el.count());
     }
@@ -142,7 +181,7 @@ std::vector<SweepRow> runSweep(const SweepOptions& options,
     worker();
   }
   for (std::thread& t : pool) t.join();
-  if (progress) {
+  if (progress && !stopped()) {
     const std::chrono::duration<double> el = std::chrono::steady_clock::now() - start;
     progress(n, n, el.count());
   }

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Runs the scenarios of a sweep over worker threads (issue 5). Each run's
-// options depend only on (seed, run index), and each run writes only its
-// own row, so the result does not depend on the number of threads.
+// Runs the scenarios of a sweep over worker threads. Each run's options
+// depend only on (seed, run index), and each run writes only its own row,
+// so the result does not depend on the number of threads.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -47,10 +48,24 @@ SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReferenc
 /// runs: runs done, runs in all, seconds since the start.
 using ProgressFn = std::function<void(long done, long total, double elapsed_s)>;
 
+/// What a sweep does besides running every run: the runs a journal already
+/// holds, where each row goes as it ends, and when to stop.
+struct SweepHooks {
+  /// skip[i] true: run first + i is not run. Empty: none skipped.
+  std::vector<bool> skip;
+  /// Called on the worker threads (concurrently, in the order runs end)
+  /// with each finished row; when set, runSweep keeps no rows.
+  std::function<void(SweepRow&& row)> on_row;
+  /// Once true, no run starts and the runs under way are abandoned (their
+  /// rows are not handed on); runSweep returns when the workers have left.
+  const std::atomic<bool>* stop = nullptr;
+};
+
 /// Runs options.first_run .. first_run + runs - 1 on options.threads
-/// threads; the rows come back in run order.
+/// threads; without hooks.on_row the rows come back in run order (default
+/// rows for skipped or abandoned runs). The progress counts the runs to do.
 std::vector<SweepRow> runSweep(const SweepOptions& options,
                                const fingersmc::PolynomialReference<double>& reference,
-                               const ProgressFn& progress = {});
+                               const ProgressFn& progress = {}, const SweepHooks& hooks = {});
 
 }  // namespace finger_sweep
