@@ -91,6 +91,17 @@ if(TARGET finger_sweep AND TARGET finger_sim AND FINGERSMC_SYSTEM_PYTHON3)
   set_tests_properties(sweep_properties PROPERTIES LABELS "reliability;sweep" TIMEOUT 600)
 endif()
 
+# Interruption (SIGKILL at seeded points, SIGINT, SIGTERM, damaged journals),
+# --resume and --shard with merge, each compared byte for byte with an
+# uninterrupted sweep.
+if(TARGET finger_sweep AND FINGERSMC_SYSTEM_PYTHON3)
+  add_test(NAME sweep_resume
+    COMMAND ${FINGERSMC_SYSTEM_PYTHON3} ${FINGERSMC_RELIABILITY_DIR}/sweep_resume.py
+      --finger-sweep $<TARGET_FILE:finger_sweep>
+      --scratch ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume_scratch)
+  set_tests_properties(sweep_resume PROPERTIES LABELS "reliability;sweep" TIMEOUT 600)
+endif()
+
 # ---- library error messages stay one short printable line -------------------
 if(TARGET fingersmc::io)
   fingersmc_add_test(test_input_messages

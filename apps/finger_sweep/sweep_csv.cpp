@@ -2,6 +2,7 @@
 #include "sweep_csv.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -173,6 +174,23 @@ void AtomicOutputFile::open(const std::string& path, const std::string& what) {
     std::memcpy(g_temp_path, temp_path_.c_str(), temp_path_.size() + 1);
     std::signal(SIGINT, removeTempAndExit);
     std::signal(SIGTERM, removeTempAndExit);
+  }
+}
+
+void AtomicOutputFile::removeStale(const std::string& path) {
+  const fs::path p(path);
+  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  const std::string prefix = p.filename().string() + ".tmp.";
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string tail = name.substr(prefix.size());
+    long pid = 0;
+    const auto r = std::from_chars(tail.data(), tail.data() + tail.size(), pid);
+    if (r.ec != std::errc() || r.ptr != tail.data() + tail.size() || pid <= 0 || pid == ::getpid()) continue;
+    // kill(pid, 0) fails with ESRCH when no such process runs.
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
   }
 }
 

@@ -54,6 +54,10 @@ class AtomicOutputFile {
   /// std::runtime_error when writing fails (the temporary file is removed).
   void commit(const std::string& text = {});
 
+  /// Removes the temporary files of `path` that killed sweeps left behind
+  /// (SIGKILL, a power cut): those whose process no longer runs.
+  static void removeStale(const std::string& path);
+
  private:
   std::string path_;
   std::string temp_path_;

@@ -63,6 +63,7 @@ SweepStart startSweep(const SweepOptions& options, const std::string& header, Ru
   SweepStart start;
   if (options.resume && fs::exists(path, ec)) {
     start.done = journal.resume(path, header, span);
+    AtomicOutputFile::removeStale(options.out_path);
     return start;
   }
   if (options.resume && fs::exists(options.out_path, ec)) {

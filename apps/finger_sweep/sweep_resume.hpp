@@ -19,7 +19,8 @@ struct SweepStart {
 
 /// Opens `journal` for the sweep whose journal header is `header` (identity
 /// and shard field) and which computes `span`:
-/// - --resume with a journal: continues it (JournalWriter::resume);
+/// - --resume with a journal: continues it (JournalWriter::resume) and
+///   removes the temporary files the killed sweep left;
 /// - --resume, no journal, --out present: the sweep is complete; --out is
 ///   checked to be this sweep's file (a shard file by its provenance line,
 ///   a one-machine file by its header, its row count and its first row's
