@@ -92,7 +92,7 @@ const Key kKeys[] = {
      "journal: the sweep starts from its first run; --out complete and no journal: nothing to do (exit 0)"},
     {"shard", "K/N",
      "Run slice K (0..N-1) of N of the sweep's runs, N <= --runs: contiguous runs, slice sizes within one "
-     "of each other. The file starts with a '# finger_sweep shard' line naming the sweep and the slice; "
+     "of each other. The file starts with a '# finger_sweep-shard-1' line naming the sweep and the slice; "
      "'finger_sweep merge OUT SHARD...' joins the slices into the one-machine file. Default: the whole "
      "sweep"},
 };

@@ -114,6 +114,14 @@ def record_line(body):
     return b"%d %08x " % (len(b), zlib.crc32(b)) + b + b"\n"
 
 
+def digit_at(data, at):
+    """The first position from `at` holding a digit (XOR 1 keeps a digit a
+    digit, so the line stays well formed and only its CRC-32 changes)."""
+    while not chr(data[at]).isdigit():
+        at += 1
+    return at
+
+
 def journal_records(jp):
     try:
         return max(read(jp).count(b"\n") - 1, 0)
@@ -121,12 +129,12 @@ def journal_records(jp):
         return -1
 
 
-def interrupt(out, target, sig, extra=(), flags=None):
-    """Starts a sweep, sends sig once the journal holds `target` records
-    (0: as soon as its header is there); (exit status, stderr, finished
-    before the signal)."""
+def interrupt(out, target, sig, extra=(), flags=None, fresh=True):
+    """Starts a sweep (fresh: without its file and journal), sends sig once
+    the journal holds `target` records (0: as soon as its header is there);
+    (exit status, stderr, finished before the signal)."""
     jp = out + ".journal"
-    for name in (out, jp):
+    for name in (out, jp) if fresh else ():
         if os.path.exists(name):
             os.remove(name)
     p = subprocess.Popen([EXE] + (FLAGS if flags is None else flags) + list(extra) + ["--out", out],
@@ -204,18 +212,23 @@ def damaged_tails(base, rows_of, saved):
 
     cut = saved[:len(saved) - len(lines[-1]) // 2 - 1]  # mid last record
     flipped = bytearray(saved)
-    flipped[len(saved) - 10] ^= 0x01  # inside the last record's CSV row
+    flipped[digit_at(saved, len(saved) - len(lines[-1]) // 2)] ^= 0x01  # a digit of the last row: another digit
     for label, data in (("torn last record (cut mid-record)", bytes(cut)), ("flipped byte in the last record", bytes(flipped))):
         write(jp, data)
         if os.path.exists(out):
             os.remove(out)
-        code, _o, err = sweep(["--resume"], out)
-        check(code == 0 and one_line(err) and "dropped a damaged last record" in err and "%s:%d:" % (jp, n) in err
-              and read(out) == base, "%s: dropped with a one-line note, redone, file equal (%r)" % (label, err.strip()))
+        # The resume is itself interrupted: the damaged record must be gone
+        # from the file (truncated), not left before the new records.
+        code, err, _f = interrupt(out, n + 5, signal.SIGINT, ["--resume", "--threads", "1"], fresh=False)
+        code2, _o, err2 = sweep(["--resume"], out)
+        check(code == 130 and err.count("\n") == 2 and "dropped a damaged last record" in err and
+              "%s:%d:" % (jp, n) in err and code2 == 0 and read(out) == base,
+              "%s: dropped with a one-line note, redone (through a second interruption), file equal (%r)"
+              % (label, err.split("\n")[0]))
 
     mid = bytearray(saved)
-    at = len(b"\n".join(lines[:n // 2])) + 20  # inside the record on line n/2 + 1
-    mid[at] ^= 0x01
+    # A digit in the middle of the row on line n/2 + 1: only the CRC sees it.
+    mid[digit_at(saved, len(b"\n".join(lines[:n // 2])) + 1 + len(lines[n // 2]) // 2)] ^= 0x01
     write(jp, bytes(mid))
     if os.path.exists(out):
         os.remove(out)
@@ -232,6 +245,8 @@ def refusals(base, saved):
     for extra, flag in ((["--duration", "0.31"], "--duration"), (["--seed", "12"], "--seed"),
                         (["--fault-time", "0.1,0.2"], "--fault-time")):
         write(jp, saved)
+        if os.path.exists(out):
+            os.remove(out)
         flags = [f for f in FLAGS]
         i = flags.index(extra[0])
         flags[i + 1] = extra[1]
@@ -240,6 +255,7 @@ def refusals(base, saved):
                                                          % (flag, re.escape(extra[1])), err)
               and read(jp) == saved and not os.path.exists(out),
               "--resume with %s %s: refused naming %s, journal untouched (%r)" % (flag, extra[1], flag, err.strip()))
+    write(jp, saved)
     code, _o, err = sweep([], out)
     check(code == 2 and one_line(err) and "--resume" in err and read(jp) == saved,
           "a journal without --resume: refused (exit 2), journal untouched")
@@ -301,11 +317,11 @@ def shards(base):
             ("a shard of another seed", [files[0], path("o1.csv"), files[2]], r"another sweep .*--seed is '12'"),
             ("an altered shard", [files[0], files[1], path("alt2.csv")], r"alt2\.csv: .*CRC-32"),
             ("the one-machine file", [path("m.csv")], r"not a shard file")):
-        mo = path("bad_merge.csv")
+        mo = path("bad_merge_%s.csv" % label.replace(" ", "_"))
         p = subprocess.run([EXE, "merge", mo] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         err = p.stderr.decode()
         check(p.returncode == 2 and one_line(err) and re.search(pattern, err) and not os.path.exists(mo) and
-              not [f for f in os.listdir(D) if f.startswith("bad_merge.csv.tmp.")],
+              not [f for f in os.listdir(D) if f.startswith("bad_merge_") and ".tmp." in f],
               "merge refuses %s: exit 2, one line, nothing written (%r)" % (label, err.strip()))
 
 
