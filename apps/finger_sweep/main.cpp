@@ -67,7 +67,7 @@ void validateScenarios(const SweepOptions& options, const fingersmc::PolynomialR
     if (!report.ok()) {
       const std::string field = report[0].field;
       if (field == "controller") {
-        throw UsageError(std::string("--controller: ") + sim::toString(options.controller) + ": " +
+        throw UsageError(std::string("--controller: ") + sim::controllerName(options.controller) + ": " +
                          report[0].problem);
       }
       throw UsageError("the scenario does not validate: " + sim::describe(report));
@@ -97,8 +97,8 @@ void printSummary(const SweepOptions& o, const std::vector<RowDigest>& rows, lon
   }
   const double n = static_cast<double>(rows.size());
   std::printf("finger_sweep: %zu runs of %s (%s, %d threads) in %.2f s (%.1f runs/s)\n", rows.size(),
-              sim::toString(o.controller), finger_sweep::integratorName(o.integrator), o.threads, wall_s,
-              static_cast<double>(computed) / wall_s);
+              sim::controllerName(o.controller), finger_sweep::integratorName(o.integrator), o.threads,
+              wall_s, static_cast<double>(computed) / wall_s);
   if (computed != static_cast<long>(rows.size())) {
     std::printf("  resumed: %ld runs from the journal, %ld run now\n",
                 static_cast<long>(rows.size()) - computed, computed);

@@ -17,7 +17,7 @@ namespace finger_sweep {
 std::string csvHeader();
 
 /// One run as a CSV row (no newline).
-std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controller);
+std::string csvRow(const SweepRow& row, const fingersmc::sim::ControllerOptions& controller);
 
 /// What the summary on stdout needs of a row.
 struct RowDigest {

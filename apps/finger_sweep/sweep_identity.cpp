@@ -56,7 +56,7 @@ std::string sweepIdentity(const SweepOptions& o) {
   add(s, "runs", std::to_string(o.runs));
   add(s, "duration", num(o.duration_s));
   add(s, "dt", num(o.dt_s));
-  add(s, "controller", fingersmc::sim::toString(o.controller));
+  add(s, "controller", fingersmc::sim::controllerName(o.controller));
   add(s, "integrator", integratorName(o.integrator));
   add(s, "rtol", o.rtol ? num(*o.rtol) : "default");
   add(s, "atol", o.atol ? num(*o.atol) : "default");

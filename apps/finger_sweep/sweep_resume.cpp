@@ -46,10 +46,10 @@ std::string finishedFileProblem(const SweepOptions& o, const std::string& header
   }
   const std::string expected = std::to_string(span.first) + "," +
                                std::to_string(runSeed(o.seed, static_cast<std::uint64_t>(span.first))) + "," +
-                               fingersmc::sim::toString(o.controller) + ",";
+                               fingersmc::sim::controllerName(o.controller) + ",";
   if (first_row.compare(0, expected.size(), expected) != 0) {
     return "its first row is not run " + std::to_string(span.first) + " of --seed " + std::to_string(o.seed) +
-           " with --controller " + fingersmc::sim::toString(o.controller);
+           " with --controller " + fingersmc::sim::controllerName(o.controller);
   }
   return "";
 }
