@@ -350,6 +350,15 @@ def main():
     header, records, problems = parse_journal(saved)
     check(header is not None and " seed=11 " in header and " runs=%d " % RUNS in header and " duration=0.3 " in header
           and " shard=-" in header and "threads" not in header, "journal header names the seed and the flags")
+    # Every flag that can change a row is in the identity: the flags of
+    # --help but those that change no row (a new flag fails here until it
+    # is added to sweep_identity.cpp or to this list).
+    helptext = subprocess.run([EXE, "--help"], stdout=subprocess.PIPE).stdout.decode()
+    no_row = {"help", "version", "threads", "out", "quiet", "resume", "shard"}
+    flags = set(re.findall(r"^\s+(?:-\w,)?--([a-z][a-z-]*)", helptext, re.M)) - no_row
+    keys = {f.split("=", 1)[0] for f in (header or "").split(" ")} | ({"no-fault"} if header else set())
+    check(len(flags) > 15 and flags <= keys, "the journal's identity names every flag that changes a row (missing: %s)"
+          % ", ".join(sorted(flags - keys)))
     # Drop a record torn by the kill, so that the copy is a clean journal.
     saved = saved[:saved.rfind(b"\n") + 1]
     header, records, problems = parse_journal(saved)
