@@ -108,3 +108,41 @@ TEMPLATE_TEST_CASE("Trig's sums equal sin and cos of the summed angles", "[trig]
     CHECK(std::abs(t.c123 - static_cast<TestType>(std::cos(a123))) <= tol);
   }
 }
+
+TEMPLATE_TEST_CASE("sinCosMany equals the scalar kernel bit for bit, on SIMD lanes or not", "[trig]", float,
+                   double) {
+  std::mt19937_64 rng(2007);
+  std::uniform_real_distribution<double> wide(-32.0, 32.0);
+  auto same = [](TestType a, TestType b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  long mismatches = 0;
+  for (int i = 0; i < 100000; ++i) {
+    TestType x3[3], s3[3], c3[3], x2[2], s2[2], c2[2];
+    for (TestType& v : x3) v = static_cast<TestType>(wide(rng));
+    // Now and then an angle outside the kernel's range or NaN: the whole
+    // call falls back, and still equals sinCos() angle by angle.
+    if (i % 97 == 0)
+      x3[i % 3] = static_cast<TestType>(i % 2 ? 1e5 : std::numeric_limits<double>::quiet_NaN());
+    x2[0] = x3[1];
+    x2[1] = x3[2];
+    fingersmc::detail::sinCosMany(x3, s3, c3);
+    fingersmc::detail::sinCosMany(x2, s2, c2);
+    for (int j = 0; j < 3; ++j) {
+      TestType s, c;
+      fingersmc::detail::sinCos(x3[j], s, c);
+      if (!(same(s, s3[j]) && same(c, c3[j]))) ++mismatches;
+      if (j > 0 && !(same(s, s2[j - 1]) && same(c, c2[j - 1]))) ++mismatches;
+    }
+  }
+  CHECK(mismatches == 0);
+  // Signed zeros and quadrant boundaries keep their signs on the lanes.
+  const TestType edge[4] = {TestType(-0.0), TestType(0.0), static_cast<TestType>(1.5707963267948966),
+                            static_cast<TestType>(-3.141592653589793)};
+  TestType s4[4], c4[4];
+  fingersmc::detail::sinCosMany(edge, s4, c4);
+  for (int j = 0; j < 4; ++j) {
+    TestType s, c;
+    fingersmc::detail::sinCos(edge[j], s, c);
+    CHECK(same(s, s4[j]));
+    CHECK(same(c, c4[j]));
+  }
+}

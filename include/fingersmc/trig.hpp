@@ -100,6 +100,122 @@ inline void sinCos(Scalar x, Scalar& s, Scalar& c) noexcept {
   s = sin(x);
   c = cos(x);
 }
+
+// Several sin/cos pairs at once: the same kernel, operation for operation,
+// on SIMD lanes (GCC/Clang vector extensions: SSE2 on x86-64, no
+// intrinsics). Same IEEE operations in the same order, so each lane equals
+// the scalar sinCos() bit for bit (tests/test_trig.cpp); the scalar kernel
+// stays the one firmware uses. FINGERSMC_NO_SIMD_TRIG turns it off.
+#if (defined(__SSE2__) || defined(__ARM_NEON)) && !defined(__FAST_MATH__) && !defined(FINGERSMC_NO_SIMD_TRIG)
+#define FINGERSMC_SIMD_TRIG 1
+typedef double Double2 __attribute__((vector_size(16)));
+typedef std::uint64_t Uint64x2 __attribute__((vector_size(16)));
+typedef float Float4 __attribute__((vector_size(16)));
+typedef std::uint32_t Uint32x4 __attribute__((vector_size(16)));
+
+/// The same bits as another lane type (std::memcpy: no aliasing issue).
+template <class To, class From>
+inline To laneCast(const From& from) noexcept {
+  static_assert(sizeof(To) == sizeof(From), "same size");
+  To to;
+  std::memcpy(&to, &from, sizeof to);
+  return to;
+}
+
+/// sinCos() of both lanes of x; every |x| must be <= kSinCosKernelBound.
+inline void sinCosLanes(Double2 x, Double2& s, Double2& c) noexcept {
+  constexpr double kShift = 6755399441055744.0;
+  const Double2 t = x * 0.63661977236758134308 + kShift;
+  const Double2 k = t - kShift;
+  const Uint64x2 q = laneCast<Uint64x2>(t);
+  const Double2 r = ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11) -
+                    k * 2.02226624879595063154e-21;
+  const Double2 z = r * r;
+  const Double2 sp =
+      r + z * r *
+              (-1.66666666666666324348e-01 +
+               z * (8.33333333332248946124e-03 +
+                    z * (-1.98412698298579493134e-04 +
+                         z * (2.75573137070700676789e-06 +
+                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const Double2 z2 = z * z;
+  const Double2 cr =
+      z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05)) +
+      z2 * z2 *
+          (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+  const Double2 hz = 0.5 * z;
+  const Double2 w = 1.0 - hz;
+  const Double2 cp = w + (((1.0 - w) - hz) + z * cr);
+  const Uint64x2 bs = laneCast<Uint64x2>(sp);
+  const Uint64x2 bc = laneCast<Uint64x2>(cp);
+  const Uint64x2 odd = std::uint64_t(0) - (q & 1u);
+  const Uint64x2 bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 62);
+  const Uint64x2 bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 62);
+  s = laneCast<Double2>(bs_out);
+  c = laneCast<Double2>(bc_out);
+}
+
+/// sinCos() of the four lanes of x; every |x| must be <= kSinCosKernelBound.
+inline void sinCosLanes(Float4 x, Float4& s, Float4& c) noexcept {
+  constexpr float kShift = 12582912.0f;
+  const Float4 t = x * 0.636619772f + kShift;
+  const Float4 k = t - kShift;
+  const Uint32x4 q = laneCast<Uint32x4>(t);
+  const Float4 r = (((x - k * 1.5703125f) - k * 4.837512969970703125e-4f) - k * 7.549533620476722717e-8f) -
+                   k * 2.5633440682570896e-12f;
+  const Float4 z = r * r;
+  const Float4 sp = r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+  const Float4 cp =
+      (1.0f - 0.5f * z) +
+      z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+  const Uint32x4 bs = laneCast<Uint32x4>(sp);
+  const Uint32x4 bc = laneCast<Uint32x4>(cp);
+  const Uint32x4 odd = 0u - (q & 1u);
+  const Uint32x4 bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 30);
+  const Uint32x4 bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 30);
+  s = laneCast<Float4>(bs_out);
+  c = laneCast<Float4>(bc_out);
+}
+#endif
+
+/// sinCos() of N angles (N <= 4) at once: on SIMD lanes where the build
+/// has them and every angle is in the kernel's range, else one by one.
+/// Each result equals the scalar sinCos() of its angle exactly.
+template <class Scalar, int N>
+inline void sinCosMany(const Scalar (&x)[N], Scalar (&s)[N], Scalar (&c)[N]) noexcept {
+  static_assert(N >= 1 && N <= 4, "one to four angles");
+#if defined(FINGERSMC_SIMD_TRIG)
+  if constexpr (std::is_same_v<Scalar, double> || std::is_same_v<Scalar, float>) {
+    bool in_range = true;
+    for (int i = 0; i < N; ++i)
+      in_range = in_range && std::abs(x[i]) <= static_cast<Scalar>(kSinCosKernelBound);
+    if (in_range) {
+      if constexpr (std::is_same_v<Scalar, float>) {
+        Float4 v = {0.0f, 0.0f, 0.0f, 0.0f}, vs, vc;
+        for (int i = 0; i < N; ++i) v[i] = x[i];
+        sinCosLanes(v, vs, vc);
+        for (int i = 0; i < N; ++i) {
+          s[i] = vs[i];
+          c[i] = vc[i];
+        }
+      } else {
+        for (int i = 0; i < N; i += 2) {
+          Double2 v = {x[i], i + 1 < N ? x[i + 1] : 0.0}, vs, vc;
+          sinCosLanes(v, vs, vc);
+          s[i] = vs[0];
+          c[i] = vc[0];
+          if (i + 1 < N) {
+            s[i + 1] = vs[1];
+            c[i + 1] = vc[1];
+          }
+        }
+      }
+      return;
+    }
+  }
+#endif
+  for (int i = 0; i < N; ++i) sinCos(x[i], s[i], c[i]);
+}
 }  // namespace detail
 
 /// Sines and cosines of the relative angles theta_2, theta_3 and
@@ -113,8 +229,13 @@ struct RelativeTrig {
   Scalar s23, c23;        ///< sin/cos(theta_2 + theta_3), by the addition theorem
 
   explicit RelativeTrig(const JointVector<Scalar>& theta) noexcept {
-    detail::sinCos(theta(1), s2, c2);
-    detail::sinCos(theta(2), s3, c3);
+    const Scalar x[2] = {theta(1), theta(2)};
+    Scalar s[2], c[2];
+    detail::sinCosMany(x, s, c);
+    s2 = s[0];
+    c2 = c[0];
+    s3 = s[1];
+    c3 = c[1];
     sums();
   }
 
@@ -138,9 +259,15 @@ struct Trig : RelativeTrig<Scalar> {
   Scalar s123, c123;  ///< sin/cos(theta_1 + theta_2 + theta_3)
 
   explicit Trig(const JointVector<Scalar>& theta) noexcept {
-    detail::sinCos(theta(0), s1, c1);
-    detail::sinCos(theta(1), this->s2, this->c2);
-    detail::sinCos(theta(2), this->s3, this->c3);
+    const Scalar x[3] = {theta(0), theta(1), theta(2)};
+    Scalar s[3], c[3];
+    detail::sinCosMany(x, s, c);
+    s1 = s[0];
+    c1 = c[0];
+    this->s2 = s[1];
+    this->c2 = c[1];
+    this->s3 = s[2];
+    this->c3 = c[2];
     this->sums();
     s12 = s1 * this->c2 + c1 * this->s2;
     c12 = c1 * this->c2 - s1 * this->s2;
