@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the optional peers of the benchmark suite (issue 6; not run by CI,
+# Installs the optional peers of the benchmark suite (not run by CI,
 # the library and its tests never need them):
 #   - MuJoCo 2.2.2 from Debian 12 (libmujoco-dev),
 #   - Pinocchio's C++ headers from its PyPI wheel libpinocchio (the C++ part

@@ -1,4 +1,4 @@
-# Tests of the header-only core (issue 2): the model, kinematics, dynamics,
+# Tests of the header-only core: the model, kinematics, dynamics,
 # energies, tendons, float/double agreement and the no-heap guarantee.
 fingersmc_add_test(test_dynamics SOURCES test_dynamics.cpp LABELS core)
 fingersmc_add_test(test_kinematics SOURCES test_kinematics.cpp LABELS core)

@@ -1,4 +1,4 @@
-# Reliability (issue 5): bad input through the real CLI, the sanitizer
+# Reliability: bad input through the real CLI, the sanitizer
 # build, libFuzzer targets, the sweep and the fault flag end to end.
 set(FINGERSMC_RELIABILITY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
 
@@ -50,8 +50,8 @@ if(FINGERSMC_FUZZ)
   endif()
 endif()
 
-# The bounded fuzz run of CI: each target for 30 s (issue 5: "a minute or
-# two"), from the seed corpus in tests/reliability/corpus/.
+# The bounded fuzz run of CI: each target for 30 s, so that the two targets
+# take about a minute of a CI run, from the seed corpus in tests/reliability/corpus/.
 find_program(FINGERSMC_CLANGXX NAMES clang++-14 clang++)
 find_program(FINGERSMC_CLANG NAMES clang-14 clang)
 if(FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_FUZZ)

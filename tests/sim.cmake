@@ -1,4 +1,4 @@
-# The SUNDIALS plant and the scenario runner (fingersmc::sim, issue 4).
+# The SUNDIALS plant and the scenario runner (fingersmc::sim).
 if(TARGET fingersmc::sim)
   fingersmc_add_test(test_plant
     SOURCES test_plant.cpp

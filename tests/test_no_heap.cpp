@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// No heap on the control path (issue 2): every model, kinematics, dynamics
+// No heap on the control path (firmware has none): every model, kinematics, dynamics
 // and tendon function and the SlidingModeController run, for float and
 // double, with Eigen's runtime malloc guard armed and with a counting
 // global operator new; both must stay at zero. Local checks show that each

@@ -172,8 +172,9 @@ TEST_CASE("fixed-step ERK takes exactly N steps per sample and converges at fift
     CHECK(r.stats.stick_events == tight.stats.stick_events);
     CHECK(r.stats.slip_events == tight.stats.slip_events);
     if (n == 8) {
-      // Measured 3.1e-10 rad (docs/performance.md): within the 1e-9 rad of
-      // issue 6's accuracy target, with a factor 3 of margin.
+      // Measured 3.1e-10 rad (docs/performance.md): within the 1e-9 rad
+      // accuracy asked of the fixed-step integrator against the adaptive
+      // reference, with a factor 3 of margin.
       CHECK(err < 1e-9);
       // Halving the step divides a fifth-order method's error by about
       // 2^5..2^6 (measured 61 from 4 to 8 steps): at least 16, so a

@@ -141,7 +141,7 @@ TEST_CASE("Appendix B closed forms equal back substitution and generic solves of
     const Vec qf = Af.colPivHouseholderQr().solve(u), qe = Ae.colPivHouseholderQr().solve(u);
     const Vec vf = Af.jacobiSvd(Eigen::ComputeFullU | Eigen::ComputeFullV).solve(u);
     const Vec ve = Ae.jacobiSvd(Eigen::ComputeFullU | Eigen::ComputeFullV).solve(u);
-    // Tolerance 1e-12 relative (issue 2): cond(R) is below ~20 here, so
+    // Tolerance 1e-12 relative: cond(R) is below ~20 here, so
     // every solve agrees to ~1e-15; a wrong sign or term in the printed
     // forms gives O(1).
     CHECK(relErr(Ff, bf) < 1e-12);

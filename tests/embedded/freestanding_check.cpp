@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Firmware-flags check of the whole core in float (issue 3, "Embedded
-// proof"): compiled with -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC and
+// Firmware-flags check of the whole core in float (the proof that it builds
+// for a microcontroller): compiled with -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC and
 // with assertions on (no NDEBUG), so that Eigen's malloc guard aborts if
 // anything heap-allocates. Every class template of the core is explicitly
 // instantiated for float (all members, called or not), and every function
@@ -53,7 +53,7 @@ template struct AllocationOptions<float>;
 template struct SafetyLimits<float>;
 template struct PolynomialReference<float>;
 template class SlidingModeController<float>;
-template class ModelSlidingModeController<float>;  // the baselines (issue 3)
+template class ModelSlidingModeController<float>;  // the baselines
 template class ComputedTorqueController<float>;
 template class PidController<float>;
 template struct TendonForces<float>;

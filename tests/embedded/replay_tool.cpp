@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Host side of the embedded replay (issue 7).
+// Host side of the embedded replay (the controller on the emulated
+// Cortex-M4F against the host's closed loop).
 //
 //   replay_tool generate <reference.csv> <replay_data.cpp>
 //       Runs the default scenario (spec 7: sixth-order fit, 1 kHz, paper
@@ -45,7 +46,7 @@ using fingersmc::TendonForces;
 
 /// Instructions per SysTick count with `-icount shift=0` on mps2-an386:
 /// one instruction per nanosecond of virtual time, SysTick at the 25 MHz
-/// processor clock, so 40 instructions per count (issue 7).
+/// processor clock, so 40 instructions per count.
 constexpr double kInstructionsPerTick = 1e9 / 25e6;
 
 /// Largest stack a step may use below its caller [bytes] (see compare()).

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: finger_sim's --config reader (issue 5). The reader is
+// libFuzzer target: finger_sim's --config reader. The reader is
 // not callable on text (it lives inside parseCommandLine and reads a
 // path), so each input is written to a file and parsed as
 // `finger_sim --config FILE`. Any input must give options or a UsageError;
@@ -60,7 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (options.fit_order < 0 || options.fit_order > 10) fail("accepted a bad fit order", "");
   } catch (const finger_sim::UsageError& e) {
     const std::string_view msg = e.what();
-    // One line naming the place (issue 5): file:line or the flag.
+    // One line naming the place, so the user can find it: file:line or the flag.
     if (msg.find('\n') != std::string_view::npos) fail("UsageError spans several lines", e.what());
     if (msg.find(path) == std::string_view::npos && msg.substr(0, 2) != "--")
       fail("UsageError names neither the file nor a flag", e.what());

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: the reference CSV reader and the polynomial fit
-// (issue 5). Any input must give either valid data or an InputError; any
+// libFuzzer target: the reference CSV reader and the polynomial fit.
+// Any input must give either valid data or an InputError; any
 // other exception, a crash, a sanitizer report or a broken invariant of the
 // result is a finding (libFuzzer stops and saves the input).
 #include <cmath>
@@ -21,7 +21,7 @@ namespace {
   std::abort();
 }
 
-// The error is one line for the user (issue 5): a newline in it would break
+// The error is one line for the user: a newline in it would break
 // "one line naming file:line:field".
 void checkMessage(const fingersmc::io::InputError& e) {
   const std::string_view msg = e.what();

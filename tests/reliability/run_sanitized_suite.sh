@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The 'sanitize' test (issue 5): configures a nested tree of this project
+# The 'sanitize' test: configures a nested tree of this project
 # with AddressSanitizer + UndefinedBehaviorSanitizer, builds it and runs its
 # test suite. Fails on a failing test AND on any sanitizer report, even one
 # from a process whose non-zero exit a test expected (the bad-input suite

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The controller's fault flag end to end through the simulator (issue 5):
+// The controller's fault flag end to end through the simulator:
 // a non-finite or absurd measurement in the closed loop raises the flag,
 // the torque sent to the plant stays finite (the last good one is held),
 // and the loop recovers when the measurements are good again.

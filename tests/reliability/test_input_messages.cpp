@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The reference reader's errors are one short, printable line (issue 5:
-// "one line that says what is wrong and where"), whatever the input: a
+// The reference reader's errors are one short, printable line that says
+// what is wrong and where, whatever the input: a
 // library user prints what() as it is, so the reader itself must not quote
 // a megabyte header or raw binary bytes into it.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Reading sampled joint angles from CSV (spec 6; issue 3). Host only: it
+// Reading sampled joint angles from CSV (spec 6). Host only: it
 // allocates and throws InputError on bad input.
 #pragma once
 
