@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "fingersmc/dynamics.hpp"
-#include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/sim/scenario.hpp"
+#include "support/paper_reference.hpp"
 
 namespace {
 
@@ -23,11 +23,7 @@ using fingersmc::Trig;
 using namespace fingersmc::sim;
 using Vec = JointVector<double>;
 
-fingersmc::PolynomialReference<double> paperReference() {
-  const auto data =
-      fingersmc::io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv");
-  return fingersmc::io::fitReference(data).polynomial;
-}
+using fingersmc::test::paperReference;
 
 /// The closed loop of spec 5 and 7 with the plant integrated by classic
 /// RK4 at a fixed step (substeps per sample), written here from

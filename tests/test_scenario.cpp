@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/measurement.hpp"
 #include "fingersmc/sim/scenario.hpp"
+#include "support/paper_reference.hpp"
 
 namespace {
 
@@ -17,11 +17,7 @@ using fingersmc::JointVector;
 using namespace fingersmc::sim;
 using Vec = JointVector<double>;
 
-fingersmc::PolynomialReference<double> paperReference() {
-  const auto data =
-      fingersmc::io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv");
-  return fingersmc::io::fitReference(data).polynomial;
-}
+using fingersmc::test::paperReference;
 
 bool mentions(const std::string& text, const char* what) { return text.find(what) != std::string::npos; }
 

@@ -1,122 +1,33 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The paper's sliding-mode controller (spec 5, 7) against a perfect-model
-// plant integrated inside the test by a fixed-step RK4 (200 substeps per
-// 1 ms sample), independent of fingersmc::sim.
+// The paper's sliding-mode controller (spec 5, 7) in closed loop: the
+// sampled loop's dynamics and stability, the spec 7 maxima, its control
+// law at every sample, float against double, a model mismatch and the
+// tendon-force step, against the RK4 test plant (tests/support), which is
+// independent of fingersmc::sim.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <string>
-#include <type_traits>
 #include <unsupported/Eigen/MatrixFunctions>
-#include <vector>
 
-#include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sliding_mode.hpp"
+#include "support/closed_loop.hpp"
 
 using namespace fingersmc;
+using namespace fingersmc::test;
 using V3 = JointVector<double>;
 using M3 = JointMatrix<double>;
 using Smc = SlidingModeController<double>;
+using Plant = Rk4Plant;
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-constexpr double kDt = 1e-3;     // spec 7
-constexpr int kSamples = 960;    // 0.96 s, the last data sample
-constexpr int kFaultTick = 500;  // t_fault = 0.5 s (spec 7)
-
-// The plant of eq. (1), integrated with u held over each sample (spec 5).
-// The PIP Coulomb fault (spec 3) is approximated by a smooth
-// -mu tanh(th2' / eps): with eps = 1e-3 rad/s the maxima below differ from
-// eps = 1e-2 rad/s by under 1e-4 deg, and h = 5 us keeps RK4 stable on it.
-struct Plant {
-  Model<double> model{};
-  double mu_Nm = 0.0;
-  double eps_rad_s = 1e-3;
-  int substeps = 200;
-
-  void advance(bool fault_on, V3& th, V3& w, const V3& u) const {
-    const double h = kDt / substeps;
-    auto acc = [&](const V3& q, const V3& dq) {
-      V3 tau = V3::Zero();
-      if (fault_on) tau(1) = -mu_Nm * std::tanh(dq(1) / eps_rad_s);
-      return forwardDynamics(model, q, dq, u, tau);
-    };
-    for (int i = 0; i < substeps; ++i) {
-      const V3 k1q = w, k1w = acc(th, w);
-      const V3 k2q = w + 0.5 * h * k1w, k2w = acc(th + 0.5 * h * k1q, w + 0.5 * h * k1w);
-      const V3 k3q = w + 0.5 * h * k2w, k3w = acc(th + 0.5 * h * k2q, w + 0.5 * h * k2w);
-      const V3 k4q = w + h * k3w, k4w = acc(th + h * k3q, w + h * k3w);
-      th += h / 6.0 * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
-      w += h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w);
-    }
-  }
-};
-
-struct Trace {
-  std::vector<V3> e, sigma, u, u_eq_hat, theta, omega;
-  std::vector<ReferenceSample<double>> ref;
-  V3 maxAbsError() const {
-    V3 m = V3::Zero();
-    for (const V3& x : e) m = m.cwiseMax(x.cwiseAbs());
-    return m;
-  }
-  V3 maxAbsError(std::size_t from, std::size_t to) const {
-    V3 m = V3::Zero();
-    for (std::size_t k = from; k < to && k < e.size(); ++k) m = m.cwiseMax(e[k].cwiseAbs());
-    return m;
-  }
-};
-
-const PolynomialReference<double>& defaultReference() {
-  static const PolynomialReference<double> p =
-      io::fitReference(
-          io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv"))
-          .polynomial;
-  return p;
-}
-
-// Closed loop: sample k at t_k = k dt (spec 7), the controller in scalar S
-// (state and reference rounded to S), the plant in double.
-template <class Controller, class RefFn>
-Trace runLoop(Controller& c, const Plant& plant, RefFn reference, V3 th, V3 w, int samples,
-              int fault_tick = kFaultTick) {
-  using S = typename std::decay_t<decltype(c.u())>::Scalar;
-  Trace tr;
-  c.reset(th.cast<S>());
-  for (int k = 0; k <= samples; ++k) {
-    const ReferenceSample<double> r = reference(k);
-    JointState<S> x;
-    x.theta = th.cast<S>();
-    x.omega = w.cast<S>();
-    ReferenceSample<S> rs;
-    rs.theta = r.theta.cast<S>();
-    rs.omega = r.omega.cast<S>();
-    rs.alpha = r.alpha.cast<S>();
-    const V3 u = c.step(x, rs).template cast<double>();
-    tr.e.push_back(r.theta - th);
-    tr.sigma.push_back(c.sigma().template cast<double>());
-    tr.u.push_back(u);
-    tr.u_eq_hat.push_back(c.uEqHat().template cast<double>());
-    tr.theta.push_back(th);
-    tr.omega.push_back(w);
-    tr.ref.push_back(r);
-    if (k < samples) plant.advance(plant.mu_Nm > 0.0 && k >= fault_tick, th, w, u);
-  }
-  return tr;
-}
-
-auto defaultRef() {
-  return [](int k) { return defaultReference().evaluate(k * kDt); };
-}
 
 // The paper scenario (spec 7): th(0) = th_r(0), th'(0) = 0.
 template <class Controller>
 Trace runDefault(Controller& c, double mu_Nm = 5e-4, const Plant* custom = nullptr) {
   Plant plant = custom ? *custom : Plant{};
   plant.mu_Nm = mu_Nm;
-  return runLoop(c, plant, defaultRef(), defaultReference().evaluate(0.0).theta, V3::Zero(), kSamples);
+  return runLoop(c, plant, defaultRef(), paperReference().evaluate(0.0).theta, V3::Zero(), kSamples);
 }
 
 // The sampled loop of spec 5 linearized about a rest pose th_r (constant
@@ -165,7 +76,7 @@ struct LinearizedLoop {
   double spectralRadius() const { return T.eigenvalues().cwiseAbs().maxCoeff(); }
 };
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = Constants<double>::deg_to_rad;
 const V3 kMidPose(46.8 * kDeg, 73.8 * kDeg, 45.1 * kDeg);  // the default reference at 0.5 s
 
 }  // namespace
@@ -206,7 +117,7 @@ TEST_CASE("sigma follows the linearized sampled loop of spec 5 and decays") {
 
 TEST_CASE("sampled loop is stable with Lambda 50 and unstable with Lambda 100 at 1 kHz (spec 7)") {
   const Smc::Options o;
-  for (const V3& pose : {V3(defaultReference().evaluate(0.0).theta), kMidPose}) {
+  for (const V3& pose : {V3(paperReference().evaluate(0.0).theta), kMidPose}) {
     // The linearized loop: spectral radius 0.980..0.982 for Lambda = 50,
     // 1.003..1.005 for 100. The margins 0.99 and 1.001 are a tenth of the
     // distance to 1, far above the round-off of a 12x12 eigenvalue problem.
@@ -261,7 +172,7 @@ TEST_CASE("tracking converges once the default reference comes to rest") {
   // 0.07 deg near 0.9 s: 1e-3 deg fails any loop that does not settle.
   Smc c;
   Plant plant;
-  const Trace tr = runLoop(c, plant, defaultRef(), defaultReference().evaluate(0.0).theta, V3::Zero(), 1500);
+  const Trace tr = runLoop(c, plant, defaultRef(), paperReference().evaluate(0.0).theta, V3::Zero(), 1500);
   CHECK(tr.maxAbsError(1400, 1501).maxCoeff() * kRadToDeg < 1e-3);
   CHECK(tr.sigma.back().cwiseAbs().maxCoeff() < 1e-4);
 }
@@ -304,12 +215,12 @@ TEST_CASE("backward-Euler and cold-start options change the filter as documented
   o.filter_start = FilterStart::zero;
   Smc c(o);
   CHECK(c.filterPole() == Approx(0.5));  // T / (T + dt), T = dt
-  const V3 th0 = defaultReference().evaluate(0.0).theta;
+  const V3 th0 = paperReference().evaluate(0.0).theta;
   c.reset(th0);
   CHECK(c.u().isZero(0.0));  // cold start
   JointState<double> x;
   x.theta = th0;
-  const auto r = defaultReference().evaluate(0.0);
+  const auto r = paperReference().evaluate(0.0);
   const V3 u = c.step(x, r);
   // Cold start: u_eq_hat_0 = 0, so u_0 = M Gamma sigma_0 alone.
   CHECK(c.uEqHat().isZero(0.0));
@@ -354,179 +265,6 @@ TEST_CASE("float and double step() agree over a whole run") {
   CHECK(cf2.faultCount() == 0);
 }
 
-TEMPLATE_TEST_CASE("fed NaN, inf or an absurd state step() holds the last output and raises fault()", "",
-                   float, double) {
-  using S = TestType;
-  using V = JointVector<S>;
-  SlidingModeController<S> c, twin;
-  const auto ref = defaultReference().cast<S>();
-  JointState<S> x;
-  x.theta = ref.evaluate(S(0)).theta;
-  c.reset(x.theta);
-  twin.reset(x.theta);
-  const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
-  // A few good steps first, so that the held output is not the start value.
-  for (int k = 0; k < 5; ++k) {
-    x.theta += V::Constant(S(1e-4));
-    (void)c.step(x, ref.evaluate(S(k) * S(1e-3)));
-    (void)twin.step(x, ref.evaluate(S(k) * S(1e-3)));
-  }
-  const V held = c.u(), held_hat = c.uEqHat();
-  struct Bad {
-    const char* what;
-    JointState<S> x;
-    ReferenceSample<S> r;
-  };
-  std::vector<Bad> bad;
-  const ReferenceSample<S> r5 = ref.evaluate(S(5e-3));
-  auto with = [&](const char* what, auto edit) {
-    Bad b{what, x, r5};
-    edit(b);
-    bad.push_back(b);
-  };
-  with("NaN angle", [&](Bad& b) { b.x.theta(1) = nan; });
-  with("inf rate", [&](Bad& b) { b.x.omega(2) = inf; });
-  with("-inf angle", [&](Bad& b) { b.x.theta(0) = -inf; });
-  with("absurd angle", [&](Bad& b) { b.x.theta(0) = S(100); });  // > 2 pi
-  with("absurd rate", [&](Bad& b) { b.x.omega(1) = S(1e4); });   // > 1000 rad/s
-  with("NaN reference", [&](Bad& b) { b.r.alpha(2) = nan; });
-  with("inf reference", [&](Bad& b) { b.r.theta(0) = inf; });
-  std::uint32_t faults = 0;
-  for (const Bad& b : bad) {
-    INFO(b.what);
-    const V u = c.step(b.x, b.r);
-    ++faults;
-    CHECK(u.allFinite());
-    CHECK(u == held);  // held exactly
-    CHECK(c.uEqHat() == held_hat);
-    CHECK(c.fault());
-    CHECK(c.status() == Status::non_finite);
-    CHECK(c.faultCount() == faults);
-    TendonForces<S> f;
-    (void)c.step(b.x, b.r, f);
-    ++faults;
-    CHECK(c.allocationStatus() == Status::non_finite);
-    CHECK(f.flexor.allFinite());
-    CHECK(f.extensor.allFinite());
-  }
-  // The next good sample clears the flag and gives exactly what a
-  // controller that never saw the bad samples gives (the filter was left
-  // untouched).
-  const V u = c.step(x, r5);
-  CHECK_FALSE(c.fault());
-  CHECK(c.status() == Status::ok);
-  CHECK(u == twin.step(x, r5));
-  CHECK(c.faultCount() == faults);  // counted since reset()
-}
-
-TEST_CASE("ticks are integers: tick() counts every step and reset() restarts it") {
-  static_assert(std::is_integral_v<decltype(Smc().tick())>, "ticks are an integer count (spec 7)");
-  Smc c;
-  c.reset(V3::Constant(0.1));
-  CHECK(c.tick() == 0);
-  JointState<double> x;
-  x.theta = V3::Constant(0.1);
-  ReferenceSample<double> r;
-  r.theta = x.theta;
-  for (int k = 0; k < 1000; ++k) (void)c.step(x, r);
-  JointState<double> bad = x;
-  bad.theta(0) = std::nan("");
-  (void)c.step(bad, r);  // a faulted step is a sample too
-  CHECK(c.tick() == 1001);
-  // t_k = k dt from the tick is exact where accumulated time is not: the
-  // reason the loop must not add dt (spec 7).
-  double accumulated = 0.0;
-  for (int k = 0; k < 1000; ++k) accumulated += 1e-3;
-  CHECK(static_cast<double>(1000) * 1e-3 == 1.0);
-  CHECK(accumulated != 1.0);
-  c.reset(x.theta);
-  CHECK(c.tick() == 0);
-  CHECK(c.faultCount() == 0);
-  CHECK_FALSE(c.fault());
-}
-
-TEST_CASE("options validation names each bad field") {
-  CHECK(Smc::validate(Smc::Options{}).ok());
-  struct Case {
-    const char* field;
-    int index;
-    void (*edit)(Smc::Options&);
-  };
-  const Case cases[] = {
-      {"lambda_per_s", 1, [](Smc::Options& o) { o.lambda_per_s(1) = 0.0; }},
-      {"lambda_per_s", 2, [](Smc::Options& o) { o.lambda_per_s(2) = std::nan(""); }},
-      {"gamma_per_s", 0, [](Smc::Options& o) { o.gamma_per_s(0) = -1.0; }},
-      {"gamma_per_s", 2, [](Smc::Options& o) { o.gamma_per_s(2) = HUGE_VAL; }},
-      {"dt_s", -1, [](Smc::Options& o) { o.dt_s = 0.0; }},
-      {"dt_s", -1, [](Smc::Options& o) { o.dt_s = -1e-3; }},
-      {"filter_tau_s", -1, [](Smc::Options& o) { o.filter_tau_s = -1e-3; }},
-      {"mass_kg", 0, [](Smc::Options& o) { o.model.mass_kg(0) = -0.01; }},
-      {"max_abs_rate_rad_s", -1, [](Smc::Options& o) { o.safety.max_abs_rate_rad_s = 0.0; }},
-      {"max_abs_torque_Nm", 1, [](Smc::Options& o) { o.safety.max_abs_torque_Nm(1) = 0.0; }},
-      {"pretension_N", -1, [](Smc::Options& o) { o.allocation.pretension_N = -1.0; }},
-  };
-  for (const Case& cs : cases) {
-    INFO(cs.field << "[" << cs.index << "]");
-    Smc::Options o;
-    cs.edit(o);
-    const ValidationReport r = Smc::validate(o);
-    REQUIRE(r.total() == 1);  // exactly this field, nothing else
-    CHECK(std::string(r[0].field) == cs.field);
-    CHECK(r[0].index == cs.index);
-    // A controller built from bad options faults at once with zero output.
-    Smc c(o);
-    c.reset(V3::Constant(0.2));
-    JointState<double> x;
-    x.theta = V3::Constant(0.2);
-    ReferenceSample<double> ref;
-    ref.theta = V3::Constant(0.3);
-    CHECK(c.step(x, ref).isZero(0.0));
-    CHECK(c.fault());
-    CHECK(c.status() == Status::invalid_argument);
-  }
-  // Several bad fields are all reported.
-  Smc::Options o;
-  o.dt_s = 0.0;
-  o.lambda_per_s.setConstant(-1.0);
-  CHECK(Smc::validate(o).total() == 4);
-}
-
-TEST_CASE("output limits clamp the torque and report clipped") {
-  Smc::Options o;
-  // Above the gravity torques at th0 (3.5e-3, 5.0e-4, 5.7e-5 N m), below
-  // the demand of the step below (1.33e-2, 2.03e-3, 2.98e-4 N m).
-  o.safety.max_abs_torque_Nm = V3(5e-3, 1e-3, 1.5e-4);
-  Smc c(o), unlimited;
-  const V3 th0 = defaultReference().evaluate(0.0).theta;
-  c.reset(th0);
-  unlimited.reset(th0);
-  JointState<double> x;
-  x.theta = th0;
-  ReferenceSample<double> r;
-  r.theta = th0 + V3(0.1, -0.1, 0.1);  // a large error: |sigma| = 5 rad/s
-  const V3 u = c.step(x, r);
-  const V3 demand = unlimited.step(x, r);
-  CHECK(c.status() == Status::clipped);
-  CHECK(unlimited.status() == Status::ok);
-  CHECK_FALSE(c.fault());
-  // Each component is exactly at its limit with the sign of the demand.
-  for (int i = 0; i < 3; ++i) {
-    REQUIRE(std::abs(demand(i)) > o.safety.max_abs_torque_Nm(i));
-    CHECK(u(i) == std::copysign(o.safety.max_abs_torque_Nm(i), demand(i)));
-  }
-  // The filter is fed the torque actually applied (the clamped one).
-  const V3 uh0 = c.uEqHat();
-  r.theta = th0;
-  (void)c.step(x, r);
-  CHECK((c.uEqHat() - (c.filterPole() * uh0 + (1 - c.filterPole()) * u)).cwiseAbs().maxCoeff() < 1e-18);
-  // Within the limits the status is ok again.
-  Smc free_c(o);
-  free_c.reset(th0);
-  r.theta = th0;
-  (void)free_c.step(x, r);
-  CHECK(free_c.status() == Status::ok);
-}
-
 TEST_CASE("controller model may differ from the plant (mismatch study)") {
   // The plant is 30% heavier and has 3x the friction of the controller's
   // model; the SMC does not compute u_eq from the model, so it still tracks.
@@ -565,13 +303,13 @@ TEST_CASE("controller model may differ from the plant (mismatch study)") {
 
 TEST_CASE("the tendon-force step returns the same torque and forces that produce it") {
   Smc a, b;
-  const V3 th0 = defaultReference().evaluate(0.0).theta;
+  const V3 th0 = paperReference().evaluate(0.0).theta;
   a.reset(th0);
   b.reset(th0);
   JointState<double> x;
   x.theta = th0;
   for (int k = 0; k < 20; ++k) {
-    const auto r = defaultReference().evaluate(k * kDt);
+    const auto r = paperReference().evaluate(k * kDt);
     TendonForces<double> f;
     const V3 ua = a.step(x, r, f);
     const V3 ub = b.step(x, r);

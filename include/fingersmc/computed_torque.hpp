@@ -21,7 +21,8 @@ class ComputedTorqueController : public ControllerBase<ComputedTorqueController<
   using StepTrig = Trig<Scalar>;
 
  public:
-  struct Options {
+  /// The model gives M, C and G.
+  struct Options : ControllerOptions<Scalar> {
     /// Kp: stiffness of the error dynamics [1/s^2]. Default Lambda Gamma of
     /// the paper controller's defaults, (50 * 200, 50 * 400, 50 * 600):
     /// the error poles are then -50 and -Gamma_i 1/s, those of the
@@ -31,25 +32,14 @@ class ComputedTorqueController : public ControllerBase<ComputedTorqueController<
     /// Kd: damping of the error dynamics [1/s]. Default Lambda + Gamma_i =
     /// (250, 450, 650) (see kp_per_s2).
     JointVector<Scalar> kd_per_s = JointVector<Scalar>(Scalar(250), Scalar(450), Scalar(650));
-    /// Sampling time [s]. Default 1 ms (1 kHz, spec 7).
-    Scalar dt_s = Scalar(0.001);
-    /// The model the controller believes in (for M, C and G).
-    Params<Scalar> model{};
-    /// Measurement plausibility bounds and output limits.
-    SafetyLimits<Scalar> safety{};
-    /// Tendon allocation used by the step() overload that returns forces.
-    AllocationOptions<Scalar> allocation{};
   };
 
   /// Reports each bad option by name.
   static ValidationReport validate(const Options& o) noexcept {
-    using std::isfinite;
     ValidationReport r;
     for (int i = 0; i < kJoints; ++i) {
-      if (!isfinite(o.kp_per_s2(i)) || !(o.kp_per_s2(i) > Scalar(0)))
-        r.add("kp_per_s2", i, "must be positive and finite", static_cast<double>(o.kp_per_s2(i)));
-      if (!isfinite(o.kd_per_s(i)) || !(o.kd_per_s(i) > Scalar(0)))
-        r.add("kd_per_s", i, "must be positive and finite", static_cast<double>(o.kd_per_s(i)));
+      checkPositiveFinite(r, "kp_per_s2", o.kp_per_s2(i), i);
+      checkPositiveFinite(r, "kd_per_s", o.kd_per_s(i), i);
     }
     Base::validateCommon(o, r);
     return r;
@@ -72,7 +62,7 @@ class ComputedTorqueController : public ControllerBase<ComputedTorqueController<
   // The held output starts at G(theta0): the finger holding itself.
   void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
              JointVector<Scalar>& u_eq_hat0) noexcept {
-    u0 = theta0.allFinite() ? gravityVector(this->model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
+    u0 = this->holdingTorque(theta0);
     u_eq_hat0 = u0;
   }
 
@@ -84,8 +74,6 @@ class ComputedTorqueController : public ControllerBase<ComputedTorqueController<
     p.u_eq_hat = M * ref.alpha + coriolisVector(this->model_, t, x.omega) + gravityVector(this->model_, t);
     p.u = p.u_eq_hat + M * p.sigma;
   }
-
-  void accept(const JointVector<Scalar>&, ControlProposal<Scalar>&, Status&) noexcept {}
 
   Options options_;
 };

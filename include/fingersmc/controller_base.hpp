@@ -14,6 +14,21 @@
 
 namespace fingersmc {
 
+/// The options every controller has; each controller's Options derives
+/// from it and adds its gains.
+template <class Scalar>
+struct ControllerOptions {
+  /// Sampling time [s]. Default 1 ms (1 kHz, spec 7).
+  Scalar dt_s = Scalar(0.001);
+  /// The model the controller believes in (it may differ from the plant);
+  /// each controller says which of M, C and G it takes from it.
+  Params<Scalar> model{};
+  /// Measurement plausibility bounds and output limits.
+  SafetyLimits<Scalar> safety{};
+  /// Tendon allocation used by the step() overload that returns forces.
+  AllocationOptions<Scalar> allocation{};
+};
+
 /// What a controller proposes for one sample, before the torque limits.
 template <class Scalar>
 struct ControlProposal {
@@ -24,7 +39,8 @@ struct ControlProposal {
 
 /// The shared interface and guard of the controllers. `Derived` provides,
 /// (the hooks private, befriending this class):
-///   - `const Options& options() const` with fields `safety` and `allocation`;
+///   - `const Options& options() const`, Options derived from
+///     ControllerOptions<Scalar>;
 ///   - `void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
 ///                 JointVector<Scalar>& u_eq_hat0)`: reset its own state and
 ///     give the held output and u_eq_hat at tick 0;
@@ -34,9 +50,10 @@ struct ControlProposal {
 ///   - `void propose(const JointState<Scalar>&, const ReferenceSample<Scalar>&,
 ///                   const StepTrig&, ControlProposal<Scalar>&)`: compute
 ///     u_k without committing any state;
-///   - `void accept(const JointVector<Scalar>& demand, ControlProposal<Scalar>&,
-///                  Status& status)`: commit its own state once the limited
-///     torque is known (it may revise the proposal, e.g. anti-windup).
+///   - optionally `void accept(const JointVector<Scalar>& demand,
+///                  ControlProposal<Scalar>&, Status& status)`: commit its
+///     own state once the limited torque is known (it may revise the
+///     proposal, e.g. anti-windup); without one nothing is committed.
 template <class Derived, class Scalar>
 class ControllerBase {
  public:
@@ -107,15 +124,23 @@ class ControllerBase {
   /// The checks every controller's validate() ends with: the sampling time
   /// and the nested model, safety and allocation options (their fields
   /// reported with their own names).
-  template <class Options>
-  static void validateCommon(const Options& o, ValidationReport& r) noexcept {
-    using std::isfinite;
-    if (!isfinite(o.dt_s) || !(o.dt_s > Scalar(0)))
-      r.add("dt_s", -1, "must be positive and finite", static_cast<double>(o.dt_s));
+  static void validateCommon(const ControllerOptions<Scalar>& o, ValidationReport& r) noexcept {
+    checkPositiveFinite(r, "dt_s", o.dt_s);
     r.append(fingersmc::validate(o.model));
     r.append(fingersmc::validate(o.safety));
     r.append(fingersmc::validate(o.allocation));
   }
+
+  /// G(theta0) of the controller's model, the torque that holds the finger
+  /// at rest against gravity (zero for a non-finite theta0): where the
+  /// controllers start their held output.
+  JointVector<Scalar> holdingTorque(const JointVector<Scalar>& theta0) const noexcept {
+    return theta0.allFinite() ? gravityVector(model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
+  }
+
+  /// The accept() hook of a controller that keeps no state beyond u_eq_hat_
+  /// and u_.
+  void accept(const JointVector<Scalar>&, ControlProposal<Scalar>&, Status&) noexcept {}
 
   Model<Scalar> model_;
   bool valid_ = false;

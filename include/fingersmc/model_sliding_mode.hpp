@@ -29,7 +29,8 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
   using StepTrig = Trig<Scalar>;
 
  public:
-  struct Options {
+  /// The model gives M, C and G.
+  struct Options : ControllerOptions<Scalar> {
     /// Lambda: sliding-surface slopes [1/s]. Default 50 on every joint, as
     /// the paper's controller (spec 7).
     JointVector<Scalar> lambda_per_s = JointVector<Scalar>::Constant(Scalar(50));
@@ -37,34 +38,20 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
     /// (200, 400, 600), paper Table 2.
     JointVector<Scalar> gamma_per_s = JointVector<Scalar>(Scalar(200), Scalar(400), Scalar(600));
     /// Phi: boundary-layer widths on sigma [rad/s]. Default 5 rad/s per
-    /// joint, so that the layer is not left in the paper scenario (the
-    /// start transient gives |sigma_PIP| = 1.06 rad/s, the PIP fault about
-    /// 2.4 rad/s) and the cap Gamma phi = 1000..3000 rad/s^2 only bounds
-    /// the torque of large errors. +inf: no saturation.
+    /// joint, above the |sigma| of the paper scenario's start transient and
+    /// fault (docs/model.md, section 10), so that the layer is not left
+    /// there and the cap Gamma phi = 1000..3000 rad/s^2 only bounds the
+    /// torque of large errors. +inf: no saturation.
     JointVector<Scalar> boundary_layer_rad_s = JointVector<Scalar>::Constant(Scalar(5));
-    /// Sampling time [s]. Default 1 ms (1 kHz, spec 7).
-    Scalar dt_s = Scalar(0.001);
-    /// The model the controller believes in (for M, C and G).
-    Params<Scalar> model{};
-    /// Measurement plausibility bounds and output limits.
-    SafetyLimits<Scalar> safety{};
-    /// Tendon allocation used by the step() overload that returns forces.
-    AllocationOptions<Scalar> allocation{};
   };
 
   /// Reports each bad option by name.
   static ValidationReport validate(const Options& o) noexcept {
-    using std::isfinite;
-    using std::isnan;
     ValidationReport r;
     for (int i = 0; i < kJoints; ++i) {
-      if (!isfinite(o.lambda_per_s(i)) || !(o.lambda_per_s(i) > Scalar(0)))
-        r.add("lambda_per_s", i, "must be positive and finite", static_cast<double>(o.lambda_per_s(i)));
-      if (!isfinite(o.gamma_per_s(i)) || !(o.gamma_per_s(i) > Scalar(0)))
-        r.add("gamma_per_s", i, "must be positive and finite", static_cast<double>(o.gamma_per_s(i)));
-      if (isnan(o.boundary_layer_rad_s(i)) || !(o.boundary_layer_rad_s(i) > Scalar(0)))
-        r.add("boundary_layer_rad_s", i, "must be positive (infinity for none)",
-              static_cast<double>(o.boundary_layer_rad_s(i)));
+      checkPositiveFinite(r, "lambda_per_s", o.lambda_per_s(i), i);
+      checkPositiveFinite(r, "gamma_per_s", o.gamma_per_s(i), i);
+      checkLimit(r, "boundary_layer_rad_s", o.boundary_layer_rad_s(i), i);
     }
     Base::validateCommon(o, r);
     return r;
@@ -85,7 +72,7 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
   // G(theta0) of the model: the finger holding itself against gravity.
   void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
              JointVector<Scalar>& u_eq_hat0) noexcept {
-    u0 = theta0.allFinite() ? gravityVector(this->model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
+    u0 = this->holdingTorque(theta0);
     u_eq_hat0 = u0;
   }
 
@@ -102,8 +89,6 @@ class ModelSlidingModeController : public ControllerBase<ModelSlidingModeControl
     const JointVector<Scalar> s_sat = p.sigma.cwiseMin(layer).cwiseMax(-layer);
     p.u = p.u_eq_hat + M * options_.gamma_per_s.cwiseProduct(s_sat);  // eq. (14)
   }
-
-  void accept(const JointVector<Scalar>&, ControlProposal<Scalar>&, Status&) noexcept {}
 
   Options options_;
 };

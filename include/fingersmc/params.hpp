@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "fingersmc/constants.hpp"
 #include "fingersmc/status.hpp"
 #include "fingersmc/types.hpp"
 
@@ -31,7 +32,7 @@ struct Params {
   JointVector<Scalar> diameter_m = JointVector<Scalar>(Scalar(0.0138), Scalar(0.0113), Scalar(0.0075));
   /// beta_i: angle between tendon and link [rad] (paper: 10 deg each).
   JointVector<Scalar> tendon_angle_rad =
-      JointVector<Scalar>::Constant(Scalar(10.0 * 3.14159265358979323846 / 180.0));
+      JointVector<Scalar>::Constant(Scalar(10.0 * Constants<double>::pi / 180.0));
   /// b_i: viscous friction on the relative joint rate [N m s].
   JointVector<Scalar> viscous_Nms = JointVector<Scalar>::Constant(Scalar(0.0001));
   /// g: gravity in the base frame [m/s^2]; x along the metacarpal, y to the

@@ -18,16 +18,14 @@ namespace fingersmc {
 /// clips a joint, its integral does not grow further in that direction
 /// (conditional integration). Constant time, no heap, no exceptions.
 ///
-/// The default gains were tuned for the default finger at 1 kHz by
-/// simulating the paper scenario (spec 7) with a perfect-model plant
-/// (tests/test_baselines.cpp checks the tracking they give): start from
-/// Kp_i = J_i w_i^2, Kd_i = 2 J_i w_i (critical damping of J_i alone) with
-/// J_i = M_ii at the start pose (1.5e-5, 1.2e-6, 7e-8 kg m^2) and
-/// w = (100, 130, 300) rad/s, Ki_i = 50 Kp_i (the integral follows
-/// disturbances slower than 20 ms), rounded. Raising all gains by 1.5
-/// makes the sampled loop unstable (the PIP derivative gain is the limit:
-/// its effective inertia 1 / (M^-1)_22 is 2.5e-7 kg m^2, a fifth of M_22);
-/// each joint alone tolerates about 2x. Faster loops allow higher gains.
+/// The default gains are for the default finger at 1 kHz: Kp_i = J_i w_i^2,
+/// Kd_i = 2 J_i w_i (critical damping of J_i alone) with J_i = M_ii at the
+/// start pose and w = (100, 130, 300) rad/s, Ki_i = 50 Kp_i (the integral
+/// follows disturbances slower than 20 ms), rounded. The PIP gains set the
+/// stability margin of the sampled loop, since the PIP's effective inertia
+/// 1 / (M^-1)_22 is a fifth of M_22; faster loops allow higher gains. How
+/// they were checked and the margins measured: docs/model.md, section 10;
+/// tests/test_baselines.cpp checks the tracking they give.
 template <class Scalar>
 class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
   using Base = ControllerBase<PidController<Scalar>, Scalar>;
@@ -36,7 +34,8 @@ class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
   using StepTrig = Trig<Scalar>;
 
  public:
-  struct Options {
+  /// The model gives G only.
+  struct Options : ControllerOptions<Scalar> {
     /// Kp: proportional gains [N m / rad]. Default (0.15, 0.02, 0.006).
     JointVector<Scalar> kp_Nm_per_rad = JointVector<Scalar>(Scalar(0.15), Scalar(0.02), Scalar(0.006));
     /// Ki: integral gains [N m / (rad s)]. Default 50 Kp: (7.5, 1, 0.3).
@@ -45,39 +44,22 @@ class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
     /// (3e-3, 3e-4, 4e-5).
     JointVector<Scalar> kd_Nms_per_rad = JointVector<Scalar>(Scalar(3e-3), Scalar(3e-4), Scalar(4e-5));
     /// I_max: bound on |I_k|, the integral torque [N m]. Default (1e-2,
-    /// 3e-3, 1e-3): two to four times the peak torques of the paper
-    /// scenario (5.2e-3, 1.1e-3, 2.9e-4 N m), room for a heavier or
-    /// stiffer finger than the model while bounding the windup.
+    /// 3e-3, 1e-3): a few times the peak torques of the paper scenario
+    /// (docs/model.md, section 10), room for a heavier or stiffer finger
+    /// than the model while bounding the windup.
     JointVector<Scalar> integral_limit_Nm = JointVector<Scalar>(Scalar(1e-2), Scalar(3e-3), Scalar(1e-3));
     /// Add G(th) of the model to the output. Default true.
     bool gravity_feedforward = true;
-    /// Sampling time [s]. Default 1 ms (1 kHz, spec 7).
-    Scalar dt_s = Scalar(0.001);
-    /// The model the controller believes in (for G only).
-    Params<Scalar> model{};
-    /// Measurement plausibility bounds and output limits.
-    SafetyLimits<Scalar> safety{};
-    /// Tendon allocation used by the step() overload that returns forces.
-    AllocationOptions<Scalar> allocation{};
   };
 
   /// Reports each bad option by name.
   static ValidationReport validate(const Options& o) noexcept {
-    using std::isfinite;
-    using std::isnan;
     ValidationReport r;
     for (int i = 0; i < kJoints; ++i) {
-      if (!isfinite(o.kp_Nm_per_rad(i)) || o.kp_Nm_per_rad(i) < Scalar(0))
-        r.add("kp_Nm_per_rad", i, "must be finite and not negative", static_cast<double>(o.kp_Nm_per_rad(i)));
-      if (!isfinite(o.ki_Nm_per_rad_s(i)) || o.ki_Nm_per_rad_s(i) < Scalar(0))
-        r.add("ki_Nm_per_rad_s", i, "must be finite and not negative",
-              static_cast<double>(o.ki_Nm_per_rad_s(i)));
-      if (!isfinite(o.kd_Nms_per_rad(i)) || o.kd_Nms_per_rad(i) < Scalar(0))
-        r.add("kd_Nms_per_rad", i, "must be finite and not negative",
-              static_cast<double>(o.kd_Nms_per_rad(i)));
-      if (isnan(o.integral_limit_Nm(i)) || o.integral_limit_Nm(i) < Scalar(0))
-        r.add("integral_limit_Nm", i, "must not be negative (infinity for none)",
-              static_cast<double>(o.integral_limit_Nm(i)));
+      checkNonNegativeFinite(r, "kp_Nm_per_rad", o.kp_Nm_per_rad(i), i);
+      checkNonNegativeFinite(r, "ki_Nm_per_rad_s", o.ki_Nm_per_rad_s(i), i);
+      checkNonNegativeFinite(r, "kd_Nms_per_rad", o.kd_Nms_per_rad(i), i);
+      checkNonNegativeLimit(r, "integral_limit_Nm", o.integral_limit_Nm(i), i);
     }
     Base::validateCommon(o, r);
     return r;
@@ -103,9 +85,7 @@ class PidController : public ControllerBase<PidController<Scalar>, Scalar> {
   void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
              JointVector<Scalar>& u_eq_hat0) noexcept {
     integral_.setZero();
-    u_eq_hat0 = options_.gravity_feedforward && theta0.allFinite()
-                    ? gravityVector(this->model_, Trig<Scalar>(theta0))
-                    : JointVector<Scalar>::Zero();
+    u_eq_hat0 = options_.gravity_feedforward ? this->holdingTorque(theta0) : JointVector<Scalar>::Zero();
     u0 = u_eq_hat0;
   }
 

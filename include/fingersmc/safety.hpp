@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fingersmc/constants.hpp"
 #include "fingersmc/status.hpp"
 #include "fingersmc/types.hpp"
 
@@ -17,7 +18,7 @@ namespace fingersmc {
 template <class Scalar>
 struct SafetyLimits {
   /// |theta_i| above this is no finger posture [rad]. Default 2 pi.
-  Scalar max_abs_angle_rad = Scalar(6.283185307179586);
+  Scalar max_abs_angle_rad = Constants<Scalar>::two_pi;
   /// |omega_i| above this is a sensor fault [rad/s]. Default 1000 rad/s
   /// (a fast human flexion peaks near 20 rad/s).
   Scalar max_abs_rate_rad_s = Scalar(1000);
@@ -29,16 +30,9 @@ struct SafetyLimits {
 template <class Scalar>
 ValidationReport validate(const SafetyLimits<Scalar>& s) noexcept {
   ValidationReport r;
-  if (!(s.max_abs_angle_rad > Scalar(0)))
-    r.add("max_abs_angle_rad", -1, "must be positive", static_cast<double>(s.max_abs_angle_rad));
-  if (!(s.max_abs_rate_rad_s > Scalar(0)))
-    r.add("max_abs_rate_rad_s", -1, "must be positive", static_cast<double>(s.max_abs_rate_rad_s));
-  for (int i = 0; i < kJoints; ++i) {
-    if (!(s.max_abs_torque_Nm(i) > Scalar(0))) {
-      r.add("max_abs_torque_Nm", i, "must be positive (infinity for no limit)",
-            static_cast<double>(s.max_abs_torque_Nm(i)));
-    }
-  }
+  checkPositive(r, "max_abs_angle_rad", s.max_abs_angle_rad);
+  checkPositive(r, "max_abs_rate_rad_s", s.max_abs_rate_rad_s);
+  for (int i = 0; i < kJoints; ++i) checkLimit(r, "max_abs_torque_Nm", s.max_abs_torque_Nm(i), i);
   return r;
 }
 

@@ -31,7 +31,8 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
   using StepTrig = RelativeTrig<Scalar>;
 
  public:
-  struct Options {
+  /// The model gives M and the gravity start.
+  struct Options : ControllerOptions<Scalar> {
     /// Lambda: sliding-surface slopes [1/s]. Default 50 on every joint
     /// (spec 7; 100 is unstable at 1 kHz).
     JointVector<Scalar> lambda_per_s = JointVector<Scalar>::Constant(Scalar(50));
@@ -40,33 +41,21 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
     /// T: time constant of the equivalent-control filter [s]. Default
     /// 1 ms (paper Table 2). 0 disables filtering (u_eq_hat_k = u_{k-1}).
     Scalar filter_tau_s = Scalar(0.001);
-    /// Sampling time [s]. Default 1 ms (1 kHz, spec 7).
-    Scalar dt_s = Scalar(0.001);
     /// Filter discretization. Default: exact zero-order hold (spec 5).
     FilterDiscretization discretization = FilterDiscretization::zero_order_hold;
     /// Filter start at reset(). Default: gravity (spec 7).
     FilterStart filter_start = FilterStart::gravity;
-    /// The model the controller believes in (for M and the gravity start).
-    Params<Scalar> model{};
-    /// Measurement plausibility bounds and output limits.
-    SafetyLimits<Scalar> safety{};
-    /// Tendon allocation used by the step() overload that returns forces.
-    AllocationOptions<Scalar> allocation{};
   };
 
   /// Reports each bad option by name (fields of model, safety and
   /// allocation are reported with their own names).
   static ValidationReport validate(const Options& o) noexcept {
-    using std::isfinite;
     ValidationReport r;
     for (int i = 0; i < kJoints; ++i) {
-      if (!isfinite(o.lambda_per_s(i)) || !(o.lambda_per_s(i) > Scalar(0)))
-        r.add("lambda_per_s", i, "must be positive and finite", static_cast<double>(o.lambda_per_s(i)));
-      if (!isfinite(o.gamma_per_s(i)) || !(o.gamma_per_s(i) > Scalar(0)))
-        r.add("gamma_per_s", i, "must be positive and finite", static_cast<double>(o.gamma_per_s(i)));
+      checkPositiveFinite(r, "lambda_per_s", o.lambda_per_s(i), i);
+      checkPositiveFinite(r, "gamma_per_s", o.gamma_per_s(i), i);
     }
-    if (!isfinite(o.filter_tau_s) || o.filter_tau_s < Scalar(0))
-      r.add("filter_tau_s", -1, "must be finite and not negative", static_cast<double>(o.filter_tau_s));
+    checkNonNegativeFinite(r, "filter_tau_s", o.filter_tau_s);
     Base::validateCommon(o, r);
     return r;
   }
@@ -91,9 +80,8 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
   // or at zero for a cold start (spec 7).
   void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
              JointVector<Scalar>& u_eq_hat0) noexcept {
-    u0 = options_.filter_start == FilterStart::gravity && theta0.allFinite()
-             ? gravityVector(this->model_, Trig<Scalar>(theta0))
-             : JointVector<Scalar>::Zero();
+    u0 = options_.filter_start == FilterStart::gravity ? this->holdingTorque(theta0)
+                                                       : JointVector<Scalar>::Zero();
     u_eq_hat0 = u0;
   }
 
@@ -104,8 +92,7 @@ class SlidingModeController : public ControllerBase<SlidingModeController<Scalar
     p.u = p.u_eq_hat + massMatrix(this->model_, t) * options_.gamma_per_s.cwiseProduct(p.sigma);  // eq. (16)
   }
 
-  // The filter's state is u_eq_hat_ and u_ themselves: nothing else to keep.
-  void accept(const JointVector<Scalar>&, ControlProposal<Scalar>&, Status&) noexcept {}
+  // No accept(): the filter's state is u_eq_hat_ and u_ themselves.
 
   Options options_;
   Scalar pole_;

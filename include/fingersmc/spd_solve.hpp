@@ -52,13 +52,11 @@ struct Ldlt3 {
 /// x = M^-1 b for a 3x3 SPD matrix M, by the adjugate: x = adj(M) b / det M
 /// (only the lower triangle is read). Its six 2x2 cofactors are independent
 /// products, so the one division is the only long latency on the path,
-/// where LDL^T chains three dependent divisions (pivot, l32, x3): the
-/// forward dynamics got 4 % (double) to 15-22 % (float) faster
-/// (docs/performance.md). For an SPD M of condition ~1e4 (the finger's
-/// mass matrix) its error is of the order of LDL^T's: within 1e-11 of an LU
-/// solve (tests/test_core_spd_solve.cpp); over 100,000 mass matrices at
-/// random poses, at most 2.8e-15 relative to a long-double solve, against
-/// 2.0e-15 for LDL^T (docs/performance.md). The caller ensures M is SPD
+/// where LDL^T chains three dependent divisions (pivot, l32, x3); the
+/// speed-up and the accuracy measured against LDL^T are in
+/// docs/performance.md. For an SPD M of condition ~1e4 (the finger's mass
+/// matrix) its error is of the order of LDL^T's (tests/test_core_spd_solve.cpp
+/// bounds it against an LU solve). The caller ensures M is SPD
 /// (Ldlt3::positive()).
 template <class Scalar>
 JointVector<Scalar> solveSpd3(const JointMatrix<Scalar>& M,

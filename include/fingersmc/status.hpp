@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Status codes of calls that can fail, and a fixed-capacity list of
-// validation problems (no heap, no exceptions: usable in firmware).
+// Status codes of calls that can fail, a fixed-capacity list of
+// validation problems and the checks that fill it (no heap, no exceptions:
+// usable in firmware).
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace fingersmc {
@@ -78,5 +80,62 @@ class ValidationReport {
   int stored_ = 0;
   int total_ = 0;
 };
+
+// The rules the validations share, one per kind of field, so that a field
+// of a kind is checked and described alike everywhere. Each adds one issue
+// when `x` breaks its rule (index -1 for a field that is not per joint) and
+// returns true when `x` passes. NaN breaks every rule.
+
+/// A gain, rate or time that must be a positive number.
+template <class Scalar>
+bool checkPositiveFinite(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
+  using std::isfinite;
+  const bool ok = isfinite(x) && x > Scalar(0);
+  if (!ok) r.add(field, index, "must be positive and finite", static_cast<double>(x));
+  return ok;
+}
+
+/// A gain or time that may be zero (the term it weighs is then off).
+template <class Scalar>
+bool checkNonNegativeFinite(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
+  using std::isfinite;
+  const bool ok = isfinite(x) && x >= Scalar(0);
+  if (!ok) r.add(field, index, "must be finite and not negative", static_cast<double>(x));
+  return ok;
+}
+
+/// A bound that must be positive and may be infinite.
+template <class Scalar>
+bool checkPositive(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
+  const bool ok = x > Scalar(0);
+  if (!ok) r.add(field, index, "must be positive", static_cast<double>(x));
+  return ok;
+}
+
+/// An optional upper limit on a magnitude: positive, infinity for none.
+template <class Scalar>
+bool checkLimit(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
+  const bool ok = x > Scalar(0);
+  if (!ok) r.add(field, index, "must be positive (infinity for no limit)", static_cast<double>(x));
+  return ok;
+}
+
+/// An optional bound that may also be zero (the quantity it bounds is then
+/// held at zero): not negative, infinity for none.
+template <class Scalar>
+bool checkNonNegativeLimit(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
+  const bool ok = x >= Scalar(0);
+  if (!ok) r.add(field, index, "must not be negative (infinity for no limit)", static_cast<double>(x));
+  return ok;
+}
+
+/// Any value that must be a number.
+template <class Scalar>
+bool checkFinite(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
+  using std::isfinite;
+  const bool ok = isfinite(x);
+  if (!ok) r.add(field, index, "must be finite", static_cast<double>(x));
+  return ok;
+}
 
 }  // namespace fingersmc

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fingersmc/constants.hpp"
 #include "fingersmc/kinematics.hpp"
 #include "fingersmc/status.hpp"
 
@@ -72,7 +73,7 @@ JointVector<Scalar> flexorForcesAppendixB(const Params<Scalar>& p,
                                           const NonDeduced<JointVector<Scalar>>& u) noexcept {
   using std::cos;
   using std::sin;
-  const Scalar pi = Scalar(3.14159265358979323846);
+  const Scalar pi = Constants<Scalar>::pi;
   const Scalar a1 = p.attach_m(0), a2 = p.attach_m(1), a3 = p.attach_m(2);
   const Scalar t1 = p.diameter_m(0), t2 = p.diameter_m(1), t3 = p.diameter_m(2);
   const Scalar L1 = p.length_m(0), L2 = p.length_m(1);
@@ -107,7 +108,7 @@ JointVector<Scalar> extensorForcesAppendixB(const Params<Scalar>& p,
                                             const NonDeduced<JointVector<Scalar>>& u) noexcept {
   using std::cos;
   using std::sin;
-  const Scalar pi = Scalar(3.14159265358979323846);
+  const Scalar pi = Constants<Scalar>::pi;
   const Scalar a1 = p.attach_m(0), a2 = p.attach_m(1), a3 = p.attach_m(2);
   const Scalar t1 = p.diameter_m(0), t2 = p.diameter_m(1), t3 = p.diameter_m(2);
   const Scalar L1 = p.length_m(0), L2 = p.length_m(1);
@@ -149,24 +150,14 @@ struct AllocationOptions {
 /// non-positive limit, a limit below the pretension.
 template <class Scalar>
 ValidationReport validate(const AllocationOptions<Scalar>& o) noexcept {
-  using std::isfinite;
-  using std::isnan;
   ValidationReport r;
-  if (!isfinite(o.pretension_N) || o.pretension_N < Scalar(0)) {
-    r.add("pretension_N", -1, "must be finite and not negative", static_cast<double>(o.pretension_N));
-  }
+  checkNonNegativeFinite(r, "pretension_N", o.pretension_N);
   for (int i = 0; i < kJoints; ++i) {
     const Scalar mf = o.max_flexor_N(i), me = o.max_extensor_N(i);
-    if (isnan(mf) || !(mf > Scalar(0))) {
-      r.add("max_flexor_N", i, "must be positive (infinity for no limit)", static_cast<double>(mf));
-    } else if (mf < o.pretension_N) {
+    if (checkLimit(r, "max_flexor_N", mf, i) && mf < o.pretension_N)
       r.add("max_flexor_N", i, "is below pretension_N", static_cast<double>(mf));
-    }
-    if (isnan(me) || !(me > Scalar(0))) {
-      r.add("max_extensor_N", i, "must be positive (infinity for no limit)", static_cast<double>(me));
-    } else if (me < o.pretension_N) {
+    if (checkLimit(r, "max_extensor_N", me, i) && me < o.pretension_N)
       r.add("max_extensor_N", i, "is below pretension_N", static_cast<double>(me));
-    }
   }
   return r;
 }

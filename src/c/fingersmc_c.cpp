@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "fingersmc/sliding_mode.hpp"
+#include "message_writer.hpp"
 
 namespace {
 
@@ -25,6 +26,7 @@ using fingersmc::SlidingModeController;
 using fingersmc::Status;
 using fingersmc::TendonForces;
 using fingersmc::ValidationReport;
+using fingersmc::c_api::MessageWriter;
 
 /// A controller placed in a caller's fingersmc_smc_f / _d, with the forces
 /// of its last allocation. The magic word tells a built instance from
@@ -38,9 +40,9 @@ struct Instance {
   TendonForces<Scalar> forces{};
 };
 
-// spec: the storage constants of the header hold on every target (the
-// header documents them as fixed; a change of the controller's size must
-// change them, and this is what says so).
+// The storage constants of the header hold on every target (the header
+// documents them as fixed; a change of the controller's size must change
+// them, and this is what says so).
 static_assert(sizeof(Instance<float>) <= FINGERSMC_SMC_F_STORAGE_BYTES,
               "FINGERSMC_SMC_F_STORAGE_BYTES is too small for SlidingModeController<float>");
 static_assert(sizeof(Instance<double>) <= FINGERSMC_SMC_D_STORAGE_BYTES,
@@ -62,116 +64,6 @@ static_assert(FINGERSMC_OK == static_cast<int>(Status::ok) &&
                   FINGERSMC_SINGULAR == static_cast<int>(Status::singular) &&
                   FINGERSMC_NON_FINITE == static_cast<int>(Status::non_finite),
               "fingersmc_status must mirror fingersmc::Status");
-
-// ---- messages without stdio --------------------------------------------
-
-/// Appends text to a fixed char buffer, always NUL-terminated; when it
-/// runs out of room the text ends in "..." so a cut message is visible.
-class MessageWriter {
- public:
-  MessageWriter(char* buffer, std::size_t size) noexcept : buffer_(buffer), size_(buffer ? size : 0) {
-    if (size_ > 0) buffer_[0] = '\0';
-  }
-
-  void put(const char* text) noexcept {
-    for (; *text != '\0'; ++text) putChar(*text);
-  }
-
-  void putInt(int value) noexcept {
-    char digits[12];
-    int n = 0;
-    unsigned magnitude = value < 0 ? 0u - static_cast<unsigned>(value) : static_cast<unsigned>(value);
-    do {
-      digits[n++] = static_cast<char>('0' + magnitude % 10u);
-      magnitude /= 10u;
-    } while (magnitude != 0u && n < 11);
-    if (value < 0) putChar('-');
-    while (n > 0) putChar(digits[--n]);
-  }
-
-  /// Six significant digits, like printf's %g (fixed for 1e-4 <= |x| < 1e6,
-  /// else d.ddddde+XX), trailing zeros dropped; "nan", "inf", "-inf".
-  void putNumber(double x) noexcept {
-    if (std::isnan(x)) return put("nan");
-    if (std::signbit(x)) {
-      putChar('-');
-      x = -x;
-    }
-    if (std::isinf(x)) return put("inf");
-    if (x == 0.0) return putChar('0');
-    // Decimal exponent by repeated scaling, not log10/pow: firmware links
-    // no double libm for an init-time message (a few 1e-16 of error per
-    // step, far below the sixth digit).
-    int exponent = 0;
-    double m = x;
-    while (m >= 10.0) {
-      m /= 10.0;
-      ++exponent;
-    }
-    while (m < 1.0) {
-      m *= 10.0;
-      --exponent;
-    }
-    long long digits = static_cast<long long>(m * 1e5 + 0.5);  // 6 digits, d.ddddd
-    if (digits >= 1000000LL) {                                 // rounding carried into a seventh digit
-      digits /= 10;
-      ++exponent;
-    } else if (digits < 100000LL) {  // log10 rounded up at a power of ten
-      digits *= 10;
-      --exponent;
-    }
-    char d[6];
-    for (int i = 5; i >= 0; --i) {
-      d[i] = static_cast<char>('0' + digits % 10);
-      digits /= 10;
-    }
-    int last = 5;  // last significant digit kept
-    while (last > 0 && d[last] == '0') --last;
-    if (exponent >= -4 && exponent < 6) {
-      if (exponent < 0) {
-        put("0.");
-        for (int i = -1; i > exponent; --i) putChar('0');
-        for (int i = 0; i <= last; ++i) putChar(d[i]);
-      } else {
-        for (int i = 0; i <= exponent; ++i) putChar(i <= 5 ? d[i] : '0');
-        if (last > exponent) {
-          putChar('.');
-          for (int i = exponent + 1; i <= last; ++i) putChar(d[i]);
-        }
-      }
-    } else {
-      putChar(d[0]);
-      if (last > 0) {
-        putChar('.');
-        for (int i = 1; i <= last; ++i) putChar(d[i]);
-      }
-      putChar('e');
-      putChar(exponent < 0 ? '-' : '+');
-      const int e = exponent < 0 ? -exponent : exponent;
-      if (e < 10) putChar('0');
-      putInt(e);
-    }
-  }
-
- private:
-  void putChar(char c) noexcept {
-    if (size_ == 0 || cut_) return;
-    if (used_ + 1 < size_) {
-      buffer_[used_++] = c;
-      buffer_[used_] = '\0';
-      return;
-    }
-    // Out of room: end the visible text with "..." (as far as it fits).
-    cut_ = true;
-    std::size_t start = used_ >= 3 ? used_ - 3 : 0;
-    for (std::size_t i = start; i < used_; ++i) buffer_[i] = '.';
-  }
-
-  char* buffer_;
-  std::size_t size_;
-  std::size_t used_ = 0;
-  bool cut_ = false;
-};
 
 /// The C struct names the model's fields "model.<field>"; the core's
 /// validation of Params reports them without the prefix.
@@ -373,9 +265,33 @@ void forcesAs(const Storage* storage, ForcesC* forces) noexcept {
   }
 }
 
-template <class Scalar>
-void copyOut(const JointVector<Scalar>& v, Scalar* out) noexcept {
+template <class Scalar, class Storage>
+int faultAs(const Storage* storage) noexcept {
+  const Instance<Scalar>* in = instance<Scalar>(storage);
+  return in == nullptr || in->controller.fault() ? 1 : 0;
+}
+
+template <class Scalar, class Storage>
+std::uint32_t faultCountAs(const Storage* storage) noexcept {
+  const Instance<Scalar>* in = instance<Scalar>(storage);
+  return in != nullptr ? in->controller.faultCount() : 0u;
+}
+
+template <class Scalar, class Storage>
+std::uint32_t tickAs(const Storage* storage) noexcept {
+  const Instance<Scalar>* in = instance<Scalar>(storage);
+  return in != nullptr ? in->controller.tick() : 0u;
+}
+
+/// Copies one of the controller's signals (sigma, u_eq_hat, u) out, zeros
+/// for storage that holds no controller.
+template <class Scalar, class Storage>
+void signalAs(const Storage* storage,
+              const JointVector<Scalar>& (SlidingModeController<Scalar>::*signal)() const noexcept,
+              Scalar* out) noexcept {
   if (out == nullptr) return;
+  const Instance<Scalar>* in = instance<Scalar>(storage);
+  const JointVector<Scalar> v = in != nullptr ? (in->controller.*signal)() : JointVector<Scalar>::Zero();
   for (int i = 0; i < kJoints; ++i) out[i] = v(i);
 }
 
@@ -454,29 +370,19 @@ fingersmc_status fingersmc_smc_f_step_tendons(fingersmc_smc_f* controller, const
 void fingersmc_smc_f_tendon_forces(const fingersmc_smc_f* controller, fingersmc_tendon_forces_f* forces) {
   forcesAs<float>(controller, forces);
 }
-int fingersmc_smc_f_fault(const fingersmc_smc_f* controller) {
-  const Instance<float>* in = instance<float>(controller);
-  return in == nullptr || in->controller.fault() ? 1 : 0;
-}
+int fingersmc_smc_f_fault(const fingersmc_smc_f* controller) { return faultAs<float>(controller); }
 uint32_t fingersmc_smc_f_fault_count(const fingersmc_smc_f* controller) {
-  const Instance<float>* in = instance<float>(controller);
-  return in != nullptr ? in->controller.faultCount() : 0u;
+  return faultCountAs<float>(controller);
 }
-uint32_t fingersmc_smc_f_tick(const fingersmc_smc_f* controller) {
-  const Instance<float>* in = instance<float>(controller);
-  return in != nullptr ? in->controller.tick() : 0u;
-}
+uint32_t fingersmc_smc_f_tick(const fingersmc_smc_f* controller) { return tickAs<float>(controller); }
 void fingersmc_smc_f_sigma(const fingersmc_smc_f* controller, float sigma_rad_s[FINGERSMC_JOINTS]) {
-  const Instance<float>* in = instance<float>(controller);
-  copyOut<float>(in != nullptr ? in->controller.sigma() : JointVector<float>::Zero(), sigma_rad_s);
+  signalAs<float>(controller, &SlidingModeController<float>::sigma, sigma_rad_s);
 }
 void fingersmc_smc_f_u_eq_hat(const fingersmc_smc_f* controller, float u_eq_hat_Nm[FINGERSMC_JOINTS]) {
-  const Instance<float>* in = instance<float>(controller);
-  copyOut<float>(in != nullptr ? in->controller.uEqHat() : JointVector<float>::Zero(), u_eq_hat_Nm);
+  signalAs<float>(controller, &SlidingModeController<float>::uEqHat, u_eq_hat_Nm);
 }
 void fingersmc_smc_f_u(const fingersmc_smc_f* controller, float u_Nm[FINGERSMC_JOINTS]) {
-  const Instance<float>* in = instance<float>(controller);
-  copyOut<float>(in != nullptr ? in->controller.u() : JointVector<float>::Zero(), u_Nm);
+  signalAs<float>(controller, &SlidingModeController<float>::u, u_Nm);
 }
 
 // ---- double -----------------------------------------------------------
@@ -502,29 +408,19 @@ fingersmc_status fingersmc_smc_d_step_tendons(fingersmc_smc_d* controller, const
 void fingersmc_smc_d_tendon_forces(const fingersmc_smc_d* controller, fingersmc_tendon_forces_d* forces) {
   forcesAs<double>(controller, forces);
 }
-int fingersmc_smc_d_fault(const fingersmc_smc_d* controller) {
-  const Instance<double>* in = instance<double>(controller);
-  return in == nullptr || in->controller.fault() ? 1 : 0;
-}
+int fingersmc_smc_d_fault(const fingersmc_smc_d* controller) { return faultAs<double>(controller); }
 uint32_t fingersmc_smc_d_fault_count(const fingersmc_smc_d* controller) {
-  const Instance<double>* in = instance<double>(controller);
-  return in != nullptr ? in->controller.faultCount() : 0u;
+  return faultCountAs<double>(controller);
 }
-uint32_t fingersmc_smc_d_tick(const fingersmc_smc_d* controller) {
-  const Instance<double>* in = instance<double>(controller);
-  return in != nullptr ? in->controller.tick() : 0u;
-}
+uint32_t fingersmc_smc_d_tick(const fingersmc_smc_d* controller) { return tickAs<double>(controller); }
 void fingersmc_smc_d_sigma(const fingersmc_smc_d* controller, double sigma_rad_s[FINGERSMC_JOINTS]) {
-  const Instance<double>* in = instance<double>(controller);
-  copyOut<double>(in != nullptr ? in->controller.sigma() : JointVector<double>::Zero(), sigma_rad_s);
+  signalAs<double>(controller, &SlidingModeController<double>::sigma, sigma_rad_s);
 }
 void fingersmc_smc_d_u_eq_hat(const fingersmc_smc_d* controller, double u_eq_hat_Nm[FINGERSMC_JOINTS]) {
-  const Instance<double>* in = instance<double>(controller);
-  copyOut<double>(in != nullptr ? in->controller.uEqHat() : JointVector<double>::Zero(), u_eq_hat_Nm);
+  signalAs<double>(controller, &SlidingModeController<double>::uEqHat, u_eq_hat_Nm);
 }
 void fingersmc_smc_d_u(const fingersmc_smc_d* controller, double u_Nm[FINGERSMC_JOINTS]) {
-  const Instance<double>* in = instance<double>(controller);
-  copyOut<double>(in != nullptr ? in->controller.u() : JointVector<double>::Zero(), u_Nm);
+  signalAs<double>(controller, &SlidingModeController<double>::u, u_Nm);
 }
 
 }  // extern "C"

@@ -13,10 +13,10 @@
 #include <sstream>
 #include <system_error>
 
+#include "fingersmc/constants.hpp"
+
 namespace fingersmc::io {
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -168,7 +168,7 @@ ReferenceData parseReferenceCsv(std::string_view text, const std::string& name) 
     JointVector<double> theta;
     for (int j = 0; j < kJoints; ++j) {
       const std::size_t w = static_cast<std::size_t>(j) + 1;
-      theta(j) = parseNumber(fields[column[w]], name, line_no, wanted[w]) * kDegToRad;
+      theta(j) = parseNumber(fields[column[w]], name, line_no, wanted[w]) * Constants<double>::deg_to_rad;
     }
     if (!data.t_s.empty() && !(t > data.t_s.back())) {
       throw InputError(name, line_no, kTimeColumn,

@@ -4,16 +4,15 @@
 
 #include <cmath>
 
+#include "fingersmc/constants.hpp"
+
 namespace fingersmc::sim {
 
 ValidationReport MeasurementOptions::validate(const MeasurementOptions& o) noexcept {
   ValidationReport r;
-  auto check = [&r](const char* field, double v) {
-    if (!std::isfinite(v) || v < 0.0) r.add(field, -1, "must be finite and not negative", v);
-  };
-  check("angle_noise_std_rad", o.angle_noise_std_rad);
-  check("rate_noise_std_rad_s", o.rate_noise_std_rad_s);
-  check("angle_quantum_rad", o.angle_quantum_rad);
+  checkNonNegativeFinite(r, "angle_noise_std_rad", o.angle_noise_std_rad);
+  checkNonNegativeFinite(r, "rate_noise_std_rad_s", o.rate_noise_std_rad_s);
+  checkNonNegativeFinite(r, "angle_quantum_rad", o.angle_quantum_rad);
   return r;
 }
 
@@ -60,7 +59,7 @@ double NormalGenerator::nextNormal() noexcept {
   const double u1 = nextUniform();
   const double u2 = nextUniform();
   const double radius = std::sqrt(-2.0 * std::log(u1));
-  const double angle = 6.283185307179586 * u2;
+  const double angle = Constants<double>::two_pi * u2;
   cached_ = radius * std::sin(angle);
   has_cached_ = true;
   return radius * std::cos(angle);
