@@ -37,13 +37,16 @@ struct ControlProposal {
   JointVector<Scalar> u_eq_hat;  ///< its (estimated or computed) equivalent / feed-forward torque [N m]
 };
 
-/// The shared interface and guard of the controllers. `Derived` provides,
-/// (the hooks private, befriending this class):
-///   - `const Options& options() const`, Options derived from
-///     ControllerOptions<Scalar>;
-///   - `void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
-///                 JointVector<Scalar>& u_eq_hat0)`: reset its own state and
-///     give the held output and u_eq_hat at tick 0;
+/// The shared interface, options and guard of the controllers. `Options`
+/// is the controller's options, derived from ControllerOptions<Scalar>.
+/// `Derived` provides (the hooks private, befriending this class):
+///   - `static void validateGains(const Options&, ValidationReport&)`: the
+///     checks of its own options (validate() adds those of
+///     ControllerOptions);
+///   - optionally `void start(const JointVector<Scalar>& theta0,
+///                 JointVector<Scalar>& u0, JointVector<Scalar>& u_eq_hat0)`:
+///     reset its own state and give the held output and u_eq_hat at tick 0;
+///     without one both start at holdingTorque(theta0);
 ///   - `using StepTrig = ...`: Trig<Scalar>, or RelativeTrig<Scalar> when the
 ///     controller needs no gravity on the control path (one sin/cos pair
 ///     fewer per step);
@@ -54,9 +57,24 @@ struct ControlProposal {
 ///                  ControlProposal<Scalar>&, Status& status)`: commit its
 ///     own state once the limited torque is known (it may revise the
 ///     proposal, e.g. anti-windup); without one nothing is committed.
-template <class Derived, class Scalar>
+template <class Derived, class Scalar, class Options>
 class ControllerBase {
  public:
+  /// Reports each bad option by name (fields of model, safety and
+  /// allocation are reported with their own names), the controller's own
+  /// options first, joint by joint.
+  static ValidationReport validate(const Options& o) noexcept {
+    ValidationReport r;
+    Derived::validateGains(o, r);
+    checkPositiveFinite(r, "dt_s", o.dt_s);
+    r.append(fingersmc::validate(o.model));
+    r.append(fingersmc::validate(o.safety));
+    r.append(fingersmc::validate(o.allocation));
+    return r;
+  }
+
+  /// The options as given at construction.
+  const Options& options() const noexcept { return options_; }
   /// The model the controller believes in (may differ from the plant).
   const Model<Scalar>& model() const noexcept { return model_; }
 
@@ -88,7 +106,7 @@ class ControllerBase {
                            TendonForces<Scalar>& forces) noexcept {
     const typename Derived::StepTrig t(x.theta);
     stepWithTrig(x, ref, t);
-    const AllocationOptions<Scalar>& allocation = derived().options().allocation;
+    const AllocationOptions<Scalar>& allocation = options_.allocation;
     if (fault_) {
       forces.flexor.setConstant(allocation.pretension_N);
       forces.extensor.setConstant(allocation.pretension_N);
@@ -119,17 +137,10 @@ class ControllerBase {
   std::uint32_t tick() const noexcept { return tick_; }
 
  protected:
-  ControllerBase(const Params<Scalar>& model, bool valid) noexcept : model_(model), valid_(valid) {}
-
-  /// The checks every controller's validate() ends with: the sampling time
-  /// and the nested model, safety and allocation options (their fields
-  /// reported with their own names).
-  static void validateCommon(const ControllerOptions<Scalar>& o, ValidationReport& r) noexcept {
-    checkPositiveFinite(r, "dt_s", o.dt_s);
-    r.append(fingersmc::validate(o.model));
-    r.append(fingersmc::validate(o.safety));
-    r.append(fingersmc::validate(o.allocation));
-  }
+  /// Takes the options as given; invalid options give a controller that
+  /// faults on every step.
+  explicit ControllerBase(const Options& options) noexcept
+      : model_(options.model), valid_(validate(options).ok()), options_(options) {}
 
   /// G(theta0) of the controller's model, the torque that holds the finger
   /// at rest against gravity (zero for a non-finite theta0): where the
@@ -138,12 +149,21 @@ class ControllerBase {
     return theta0.allFinite() ? gravityVector(model_, Trig<Scalar>(theta0)) : JointVector<Scalar>::Zero();
   }
 
+  /// The start() hook of a controller that keeps no state beyond u_eq_hat_
+  /// and u_: both start at the holding torque.
+  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
+             JointVector<Scalar>& u_eq_hat0) noexcept {
+    u0 = holdingTorque(theta0);
+    u_eq_hat0 = u0;
+  }
+
   /// The accept() hook of a controller that keeps no state beyond u_eq_hat_
   /// and u_.
   void accept(const JointVector<Scalar>&, ControlProposal<Scalar>&, Status&) noexcept {}
 
   Model<Scalar> model_;
   bool valid_ = false;
+  Options options_;
   JointVector<Scalar> sigma_ = JointVector<Scalar>::Zero();
   JointVector<Scalar> u_eq_hat_ = JointVector<Scalar>::Zero();
   JointVector<Scalar> u_ = JointVector<Scalar>::Zero();  // u_{k-1} before a step, u_k after
@@ -167,7 +187,7 @@ class ControllerBase {
       fail(Status::invalid_argument);
       return;
     }
-    if (!detail::plausible(derived().options().safety, x, ref)) {
+    if (!detail::plausible(options_.safety, x, ref)) {
       fail(Status::non_finite);
       return;
     }
@@ -178,7 +198,7 @@ class ControllerBase {
       return;
     }
     const JointVector<Scalar> demand = p.u;
-    Status status = detail::clampTorque(derived().options().safety, p.u);
+    Status status = detail::clampTorque(options_.safety, p.u);
     derived().accept(demand, p, status);
     status_ = status;
     fault_ = false;

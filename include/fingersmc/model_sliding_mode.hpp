@@ -8,6 +8,23 @@
 
 namespace fingersmc {
 
+/// ModelSlidingModeController's Options; the model gives M, C and G.
+template <class Scalar>
+struct ModelSlidingModeOptions : ControllerOptions<Scalar> {
+  /// Lambda: sliding-surface slopes [1/s]. Default 50 on every joint, as
+  /// the paper's controller (spec 7).
+  JointVector<Scalar> lambda_per_s = JointVector<Scalar>::Constant(Scalar(50));
+  /// Gamma: reaching gains inside the boundary layer [1/s]. Default
+  /// (200, 400, 600), paper Table 2.
+  JointVector<Scalar> gamma_per_s = JointVector<Scalar>(Scalar(200), Scalar(400), Scalar(600));
+  /// Phi: boundary-layer widths on sigma [rad/s]. Default 5 rad/s per
+  /// joint, above the |sigma| of the paper scenario's start transient and
+  /// fault (docs/model.md, section 10), so that the layer is not left
+  /// there and the cap Gamma phi = 1000..3000 rad/s^2 only bounds the
+  /// torque of large errors. +inf: no saturation.
+  JointVector<Scalar> boundary_layer_rad_s = JointVector<Scalar>::Constant(Scalar(5));
+};
+
 /// Model-based sliding-mode controller, one call of step() per sample:
 ///   sigma_k = Lambda e_k + e'_k,  e = th_r - th                     (eq. (5))
 ///   u_eq_k  = M(th_k) (th_r'' + Lambda e'_k) + C(th_k, th'_k) + G(th_k)
@@ -22,75 +39,48 @@ namespace fingersmc {
 /// what the paper's filter avoids: compare them under a model mismatch.
 /// Constant time, no heap, no exceptions, no virtual calls.
 template <class Scalar>
-class ModelSlidingModeController : public ControllerBase<ModelSlidingModeController<Scalar>, Scalar> {
-  using Base = ControllerBase<ModelSlidingModeController<Scalar>, Scalar>;
+class ModelSlidingModeController
+    : public ControllerBase<ModelSlidingModeController<Scalar>, Scalar, ModelSlidingModeOptions<Scalar>> {
+  using Base = ControllerBase<ModelSlidingModeController<Scalar>, Scalar, ModelSlidingModeOptions<Scalar>>;
   friend Base;
   // G(th) needs the absolute link angles.
   using StepTrig = Trig<Scalar>;
 
  public:
-  /// The model gives M, C and G.
-  struct Options : ControllerOptions<Scalar> {
-    /// Lambda: sliding-surface slopes [1/s]. Default 50 on every joint, as
-    /// the paper's controller (spec 7).
-    JointVector<Scalar> lambda_per_s = JointVector<Scalar>::Constant(Scalar(50));
-    /// Gamma: reaching gains inside the boundary layer [1/s]. Default
-    /// (200, 400, 600), paper Table 2.
-    JointVector<Scalar> gamma_per_s = JointVector<Scalar>(Scalar(200), Scalar(400), Scalar(600));
-    /// Phi: boundary-layer widths on sigma [rad/s]. Default 5 rad/s per
-    /// joint, above the |sigma| of the paper scenario's start transient and
-    /// fault (docs/model.md, section 10), so that the layer is not left
-    /// there and the cap Gamma phi = 1000..3000 rad/s^2 only bounds the
-    /// torque of large errors. +inf: no saturation.
-    JointVector<Scalar> boundary_layer_rad_s = JointVector<Scalar>::Constant(Scalar(5));
-  };
-
-  /// Reports each bad option by name.
-  static ValidationReport validate(const Options& o) noexcept {
-    ValidationReport r;
-    for (int i = 0; i < kJoints; ++i) {
-      checkPositiveFinite(r, "lambda_per_s", o.lambda_per_s(i), i);
-      checkPositiveFinite(r, "gamma_per_s", o.gamma_per_s(i), i);
-      checkLimit(r, "boundary_layer_rad_s", o.boundary_layer_rad_s(i), i);
-    }
-    Base::validateCommon(o, r);
-    return r;
-  }
+  using Options = ModelSlidingModeOptions<Scalar>;
 
   ModelSlidingModeController() noexcept : ModelSlidingModeController(Options{}) {}
 
   /// Takes the options as given; call validate(options) first when they
   /// come from outside (invalid options give a controller that faults).
-  /// sigma() is sigma_k [rad/s], uEqHat() the computed u_eq_k [N m].
-  explicit ModelSlidingModeController(const Options& options) noexcept
-      : Base(options.model, validate(options).ok()), options_(options) {}
-
-  const Options& options() const noexcept { return options_; }
+  /// sigma() is sigma_k [rad/s], uEqHat() the computed u_eq_k [N m]. The
+  /// held output (what a fault at the first step returns) starts at
+  /// G(theta0) of the model: the finger holding itself against gravity.
+  explicit ModelSlidingModeController(const Options& options) noexcept : Base(options) {}
 
  private:
-  // The held output (what a fault at the first step returns) starts at
-  // G(theta0) of the model: the finger holding itself against gravity.
-  void start(const JointVector<Scalar>& theta0, JointVector<Scalar>& u0,
-             JointVector<Scalar>& u_eq_hat0) noexcept {
-    u0 = this->holdingTorque(theta0);
-    u_eq_hat0 = u0;
+  static void validateGains(const Options& o, ValidationReport& r) noexcept {
+    for (int i = 0; i < kJoints; ++i) {
+      checkPositiveFinite(r, "lambda_per_s", o.lambda_per_s(i), i);
+      checkPositiveFinite(r, "gamma_per_s", o.gamma_per_s(i), i);
+      checkLimit(r, "boundary_layer_rad_s", o.boundary_layer_rad_s(i), i);
+    }
   }
 
   void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const StepTrig& t,
                ControlProposal<Scalar>& p) const noexcept {
+    const Options& o = this->options_;
     const JointVector<Scalar> e = ref.theta - x.theta;
     const JointVector<Scalar> de = ref.omega - x.omega;
-    p.sigma = options_.lambda_per_s.cwiseProduct(e) + de;  // eq. (5)
+    p.sigma = o.lambda_per_s.cwiseProduct(e) + de;  // eq. (5)
     const JointMatrix<Scalar> M = massMatrix(this->model_, t);
-    p.u_eq_hat = M * (ref.alpha + options_.lambda_per_s.cwiseProduct(de)) +
+    p.u_eq_hat = M * (ref.alpha + o.lambda_per_s.cwiseProduct(de)) +
                  coriolisVector(this->model_, t, x.omega) + gravityVector(this->model_, t);  // eq. (12)
     // Phi sat(sigma / Phi) = clamp(sigma, -Phi, Phi); exact for Phi = inf.
-    const JointVector<Scalar> layer = options_.boundary_layer_rad_s;
+    const JointVector<Scalar> layer = o.boundary_layer_rad_s;
     const JointVector<Scalar> s_sat = p.sigma.cwiseMin(layer).cwiseMax(-layer);
-    p.u = p.u_eq_hat + M * options_.gamma_per_s.cwiseProduct(s_sat);  // eq. (14)
+    p.u = p.u_eq_hat + M * o.gamma_per_s.cwiseProduct(s_sat);  // eq. (14)
   }
-
-  Options options_;
 };
 
 }  // namespace fingersmc
