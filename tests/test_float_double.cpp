@@ -108,6 +108,151 @@ struct Worst {
          inverse = 0, energy = 0, tendon_map = 0, appendix_b = 0, allocation = 0, spd = 0, controller = 0;
 };
 
+/// One random state, drawn in float and widened to double, so both scalar
+/// types see the same numbers and the comparison measures the float
+/// arithmetic alone.
+struct Inputs {
+  VecF thf, omf, alf, uf;
+  VecD th, om, al, u;
+};
+
+// The comparisons of the test case below, by part of the core; each widens
+// the worst differences seen so far.
+void compareKinematics(const Model<double>& md, const Model<float>& mf, const Inputs& in, Worst& w) {
+  const Trig<double> td(in.th);
+  const Trig<float> tf(in.thf);
+  const auto pd = fingersmc::jointPositions(md, td);
+  const auto pf = fingersmc::jointPositions(mf, tf);
+  w.positions =
+      std::max({w.positions, relDiff(pf.pip, pd.pip), relDiff(pf.dip, pd.dip), relDiff(pf.tip, pd.tip),
+                relDiff(fingersmc::fingertipPosition(mf, tf), fingersmc::fingertipPosition(md, td))});
+  for (int i = 0; i < 3; ++i) {
+    w.positions = std::max(
+        {w.positions, relDiff(fingersmc::centreOfMass(mf, tf, i), fingersmc::centreOfMass(md, td, i)),
+         relDiff(fingersmc::flexorAttachment(mf, tf, i), fingersmc::flexorAttachment(md, td, i)),
+         relDiff(fingersmc::extensorAttachment(mf, tf, i), fingersmc::extensorAttachment(md, td, i)),
+         relDiff(fingersmc::linkPoint(mf, tf, i, 0.005f, -0.001f),
+                 fingersmc::linkPoint(md, td, i, double(0.005f), double(-0.001f)))});
+    w.jacobians = std::max(
+        {w.jacobians,
+         relDiff(fingersmc::centreOfMassJacobian(mf, tf, i), fingersmc::centreOfMassJacobian(md, td, i)),
+         relDiff(fingersmc::flexorAttachmentJacobian(mf, tf, i),
+                 fingersmc::flexorAttachmentJacobian(md, td, i)),
+         relDiff(fingersmc::extensorAttachmentJacobian(mf, tf, i),
+                 fingersmc::extensorAttachmentJacobian(md, td, i)),
+         relDiff(fingersmc::linkPointJacobian(mf, tf, i, 0.005f, -0.001f),
+                 fingersmc::linkPointJacobian(md, td, i, double(0.005f), double(-0.001f)))});
+  }
+  w.jacobians = std::max(w.jacobians,
+                         relDiff(fingersmc::fingertipJacobian(mf, tf), fingersmc::fingertipJacobian(md, td)));
+}
+
+void compareDynamics(const Model<double>& md, const Model<float>& mf, const Inputs& in, Worst& w) {
+  const Trig<double> td(in.th);
+  const Trig<float> tf(in.thf);
+  const VecD &th = in.th, &om = in.om, &al = in.al, &u = in.u;
+  const VecF &thf = in.thf, &omf = in.omf, &alf = in.alf, &uf = in.uf;
+  w.mass = std::max(w.mass, relDiff(fingersmc::massMatrix(mf, tf), fingersmc::massMatrix(md, td)));
+  w.coriolis = std::max(
+      {w.coriolis,
+       relDiff(fingersmc::coriolisCentrifugal(mf, tf, omf), fingersmc::coriolisCentrifugal(md, td, om)),
+       relDiff(fingersmc::coriolisVector(mf, tf, omf), fingersmc::coriolisVector(md, td, om)),
+       relDiff(fingersmc::viscousFriction(mf, omf), fingersmc::viscousFriction(md, om))});
+  w.coriolis_matrix = std::max(w.coriolis_matrix, relDiff(fingersmc::coriolisMatrix(mf, tf, omf),
+                                                          fingersmc::coriolisMatrix(md, td, om)));
+  w.gravity =
+      std::max(w.gravity, relDiff(fingersmc::gravityVector(mf, tf), fingersmc::gravityVector(md, td)));
+  const auto dtf = fingersmc::dynamicsTerms(mf, tf, omf);
+  const auto dtd = fingersmc::dynamicsTerms(md, td, om);
+  w.mass = std::max(w.mass, relDiff(dtf.M, dtd.M));
+  w.coriolis = std::max(w.coriolis, relDiff(dtf.C, dtd.C));
+  w.gravity = std::max(w.gravity, relDiff(dtf.G, dtd.G));
+  w.forward = std::max(w.forward, relDiff(fingersmc::forwardDynamics(mf, thf, omf, uf),
+                                          fingersmc::forwardDynamics(md, th, om, u)));
+  w.inverse = std::max(w.inverse, relDiff(fingersmc::inverseDynamics(mf, thf, omf, alf),
+                                          fingersmc::inverseDynamics(md, th, om, al)));
+  w.energy = std::max(
+      {w.energy, relDiff(fingersmc::kineticEnergy(mf, thf, omf), fingersmc::kineticEnergy(md, th, om)),
+       // V is judged on the scale of g times the first moments (it crosses zero).
+       std::abs(double(fingersmc::potentialEnergy(mf, thf)) - fingersmc::potentialEnergy(md, th)) / 3.7e-3});
+}
+
+void compareTendons(const Model<double>& md, const Model<float>& mf, const Inputs& in, Worst& w) {
+  const Trig<double> td(in.th);
+  const Trig<float> tf(in.thf);
+  const VecD &th = in.th, &u = in.u;
+  const VecF &thf = in.thf, &uf = in.uf;
+  const auto Rf = fingersmc::tendonMap(mf, tf);
+  const auto Rd = fingersmc::tendonMap(md, td);
+  w.tendon_map = std::max({w.tendon_map, relDiff(Rf.flexor, Rd.flexor), relDiff(Rf.extensor, Rd.extensor)});
+  w.appendix_b = std::max({w.appendix_b,
+                           relDiff(fingersmc::flexorForcesAppendixB(mf.params(), thf, uf),
+                                   fingersmc::flexorForcesAppendixB(md.params(), th, u)),
+                           relDiff(fingersmc::extensorForcesAppendixB(mf.params(), thf, uf),
+                                   fingersmc::extensorForcesAppendixB(md.params(), th, u))});
+  fingersmc::TendonForces<float> ff;
+  fingersmc::TendonForces<double> fd;
+  REQUIRE(fingersmc::allocateTendonForces(Rf, uf, fingersmc::AllocationOptions<float>{}, ff) ==
+          fingersmc::Status::ok);
+  REQUIRE(fingersmc::allocateTendonForces(Rd, u, fingersmc::AllocationOptions<double>{}, fd) ==
+          fingersmc::Status::ok);
+  // Judged on the scale of all six forces (a force near zero may switch
+  // between the flexor and the extensor by round-off).
+  const double fscale = fd.flexor.norm() + fd.extensor.norm();
+  w.allocation = std::max(w.allocation, ((ff.flexor.cast<double>() - fd.flexor).norm() +
+                                         (ff.extensor.cast<double>() - fd.extensor).norm()) /
+                                            fscale);
+  w.allocation = std::max(w.allocation, relDiff(Rf.jointTorques(ff), Rd.jointTorques(fd)));
+}
+
+void compareSpdSolve(const Model<double>& md, const Model<float>& mf, const Inputs& in, Worst& w) {
+  const Trig<double> td(in.th);
+  const Trig<float> tf(in.thf);
+  const VecD& u = in.u;
+  const VecF& uf = in.uf;
+  const auto Mf = fingersmc::massMatrix(mf, tf);
+  const auto Md = fingersmc::massMatrix(md, td);
+  // The solve in float of the float-rounded M against double of the same
+  // (rounded) matrix: the solver's own float error.
+  const fingersmc::JointMatrix<double> Mr = Mf.cast<double>();
+  w.spd = std::max({w.spd, relDiff(fingersmc::solveSpd3(Mf, uf), fingersmc::solveSpd3(Mr, u)),
+                    relDiff(fingersmc::Ldlt3<float>(Mf).inverse(), fingersmc::Ldlt3<double>(Mr).inverse())});
+  (void)Md;
+}
+
+/// The controller over 200 samples of a moving reference, from the same
+/// state: the largest relative difference of u.
+double controllerDifference() {
+  double worst = 0.0;
+  fingersmc::SlidingModeController<double> cd;
+  fingersmc::SlidingModeController<float> cf{fingersmc::SlidingModeController<float>::Options{}};
+  REQUIRE(fingersmc::SlidingModeController<float>::validate(cf.options()).ok());
+  fingersmc::JointState<double> xd;
+  fingersmc::ReferenceSample<double> rd;
+  xd.theta = VecD(0.2, 0.3, 0.1);
+  cd.reset(xd.theta);
+  cf.reset(xd.theta.cast<float>());
+  for (int k = 0; k < 200; ++k) {
+    const double t = 1e-3 * k;
+    rd.theta = VecD(0.2 + 0.5 * t, 0.3 + t, 0.1 + 0.3 * t);
+    rd.omega = VecD(0.5, 1.0, 0.3);
+    xd.theta = VecD(0.2 + 0.45 * t, 0.3 + 0.9 * t, 0.1 + 0.31 * t);
+    xd.omega = VecD(0.45, 0.9, 0.31);
+    fingersmc::JointState<float> xf;
+    xf.theta = xd.theta.cast<float>();
+    xf.omega = xd.omega.cast<float>();
+    fingersmc::ReferenceSample<float> rf;
+    rf.theta = rd.theta.cast<float>();
+    rf.omega = rd.omega.cast<float>();
+    fingersmc::TendonForces<double> fd;
+    fingersmc::TendonForces<float> ff;
+    const VecD ud = cd.step(xd, rd, fd);
+    const VecF uf = cf.step(xf, rf, ff);
+    worst = std::max(worst, relDiff(uf, ud));
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("float results agree with double within stated tolerances") {
@@ -117,128 +262,21 @@ TEST_CASE("float results agree with double within stated tolerances") {
   std::uniform_real_distribution<double> ang(-0.5, 2.2), rate(-10, 10), acc(-300, 300), torque(-5e-3, 5e-3);
   Worst w;
   for (int n = 0; n < 2000; ++n) {
-    // Inputs are drawn in float and widened, so both scalar types see the
-    // same numbers and the comparison measures the float arithmetic alone.
-    const VecF thf = VecD(ang(rng), ang(rng), ang(rng)).cast<float>();
-    const VecF omf = VecD(rate(rng), rate(rng), rate(rng)).cast<float>();
-    const VecF alf = VecD(acc(rng), acc(rng), acc(rng)).cast<float>();
-    const VecF uf = VecD(torque(rng), torque(rng), torque(rng)).cast<float>();
-    const VecD th = thf.cast<double>(), om = omf.cast<double>(), al = alf.cast<double>(),
-               u = uf.cast<double>();
-    const Trig<double> td(th);
-    const Trig<float> tf(thf);
-
-    const auto pd = fingersmc::jointPositions(md, td);
-    const auto pf = fingersmc::jointPositions(mf, tf);
-    w.positions =
-        std::max({w.positions, relDiff(pf.pip, pd.pip), relDiff(pf.dip, pd.dip), relDiff(pf.tip, pd.tip),
-                  relDiff(fingersmc::fingertipPosition(mf, tf), fingersmc::fingertipPosition(md, td))});
-    for (int i = 0; i < 3; ++i) {
-      w.positions = std::max(
-          {w.positions, relDiff(fingersmc::centreOfMass(mf, tf, i), fingersmc::centreOfMass(md, td, i)),
-           relDiff(fingersmc::flexorAttachment(mf, tf, i), fingersmc::flexorAttachment(md, td, i)),
-           relDiff(fingersmc::extensorAttachment(mf, tf, i), fingersmc::extensorAttachment(md, td, i)),
-           relDiff(fingersmc::linkPoint(mf, tf, i, 0.005f, -0.001f),
-                   fingersmc::linkPoint(md, td, i, double(0.005f), double(-0.001f)))});
-      w.jacobians = std::max(
-          {w.jacobians,
-           relDiff(fingersmc::centreOfMassJacobian(mf, tf, i), fingersmc::centreOfMassJacobian(md, td, i)),
-           relDiff(fingersmc::flexorAttachmentJacobian(mf, tf, i),
-                   fingersmc::flexorAttachmentJacobian(md, td, i)),
-           relDiff(fingersmc::extensorAttachmentJacobian(mf, tf, i),
-                   fingersmc::extensorAttachmentJacobian(md, td, i)),
-           relDiff(fingersmc::linkPointJacobian(mf, tf, i, 0.005f, -0.001f),
-                   fingersmc::linkPointJacobian(md, td, i, double(0.005f), double(-0.001f)))});
-    }
-    w.jacobians = std::max(
-        w.jacobians, relDiff(fingersmc::fingertipJacobian(mf, tf), fingersmc::fingertipJacobian(md, td)));
-
-    w.mass = std::max(w.mass, relDiff(fingersmc::massMatrix(mf, tf), fingersmc::massMatrix(md, td)));
-    w.coriolis = std::max(
-        {w.coriolis,
-         relDiff(fingersmc::coriolisCentrifugal(mf, tf, omf), fingersmc::coriolisCentrifugal(md, td, om)),
-         relDiff(fingersmc::coriolisVector(mf, tf, omf), fingersmc::coriolisVector(md, td, om)),
-         relDiff(fingersmc::viscousFriction(mf, omf), fingersmc::viscousFriction(md, om))});
-    w.coriolis_matrix = std::max(w.coriolis_matrix, relDiff(fingersmc::coriolisMatrix(mf, tf, omf),
-                                                            fingersmc::coriolisMatrix(md, td, om)));
-    w.gravity =
-        std::max(w.gravity, relDiff(fingersmc::gravityVector(mf, tf), fingersmc::gravityVector(md, td)));
-    const auto dtf = fingersmc::dynamicsTerms(mf, tf, omf);
-    const auto dtd = fingersmc::dynamicsTerms(md, td, om);
-    w.mass = std::max(w.mass, relDiff(dtf.M, dtd.M));
-    w.coriolis = std::max(w.coriolis, relDiff(dtf.C, dtd.C));
-    w.gravity = std::max(w.gravity, relDiff(dtf.G, dtd.G));
-    w.forward = std::max(w.forward, relDiff(fingersmc::forwardDynamics(mf, thf, omf, uf),
-                                            fingersmc::forwardDynamics(md, th, om, u)));
-    w.inverse = std::max(w.inverse, relDiff(fingersmc::inverseDynamics(mf, thf, omf, alf),
-                                            fingersmc::inverseDynamics(md, th, om, al)));
-    w.energy = std::max(
-        {w.energy, relDiff(fingersmc::kineticEnergy(mf, thf, omf), fingersmc::kineticEnergy(md, th, om)),
-         // V is judged on the scale of g times the first moments (it crosses zero).
-         std::abs(double(fingersmc::potentialEnergy(mf, thf)) - fingersmc::potentialEnergy(md, th)) /
-             3.7e-3});
-
-    const auto Rf = fingersmc::tendonMap(mf, tf);
-    const auto Rd = fingersmc::tendonMap(md, td);
-    w.tendon_map = std::max({w.tendon_map, relDiff(Rf.flexor, Rd.flexor), relDiff(Rf.extensor, Rd.extensor)});
-    w.appendix_b = std::max({w.appendix_b,
-                             relDiff(fingersmc::flexorForcesAppendixB(mf.params(), thf, uf),
-                                     fingersmc::flexorForcesAppendixB(md.params(), th, u)),
-                             relDiff(fingersmc::extensorForcesAppendixB(mf.params(), thf, uf),
-                                     fingersmc::extensorForcesAppendixB(md.params(), th, u))});
-    fingersmc::TendonForces<float> ff;
-    fingersmc::TendonForces<double> fd;
-    REQUIRE(fingersmc::allocateTendonForces(Rf, uf, fingersmc::AllocationOptions<float>{}, ff) ==
-            fingersmc::Status::ok);
-    REQUIRE(fingersmc::allocateTendonForces(Rd, u, fingersmc::AllocationOptions<double>{}, fd) ==
-            fingersmc::Status::ok);
-    // Judged on the scale of all six forces (a force near zero may switch
-    // between the flexor and the extensor by round-off).
-    const double fscale = fd.flexor.norm() + fd.extensor.norm();
-    w.allocation = std::max(w.allocation, ((ff.flexor.cast<double>() - fd.flexor).norm() +
-                                           (ff.extensor.cast<double>() - fd.extensor).norm()) /
-                                              fscale);
-    w.allocation = std::max(w.allocation, relDiff(Rf.jointTorques(ff), Rd.jointTorques(fd)));
-
-    const auto Mf = fingersmc::massMatrix(mf, tf);
-    const auto Md = fingersmc::massMatrix(md, td);
-    // The solve in float of the float-rounded M against double of the same
-    // (rounded) matrix: the solver's own float error.
-    const fingersmc::JointMatrix<double> Mr = Mf.cast<double>();
-    w.spd =
-        std::max({w.spd, relDiff(fingersmc::solveSpd3(Mf, uf), fingersmc::solveSpd3(Mr, u)),
-                  relDiff(fingersmc::Ldlt3<float>(Mf).inverse(), fingersmc::Ldlt3<double>(Mr).inverse())});
-    (void)Md;
+    Inputs in;
+    in.thf = VecD(ang(rng), ang(rng), ang(rng)).cast<float>();
+    in.omf = VecD(rate(rng), rate(rng), rate(rng)).cast<float>();
+    in.alf = VecD(acc(rng), acc(rng), acc(rng)).cast<float>();
+    in.uf = VecD(torque(rng), torque(rng), torque(rng)).cast<float>();
+    in.th = in.thf.cast<double>();
+    in.om = in.omf.cast<double>();
+    in.al = in.alf.cast<double>();
+    in.u = in.uf.cast<double>();
+    compareKinematics(md, mf, in, w);
+    compareDynamics(md, mf, in, w);
+    compareTendons(md, mf, in, w);
+    compareSpdSolve(md, mf, in, w);
   }
-  // The controller over 200 samples of a moving reference, from the same state.
-  {
-    fingersmc::SlidingModeController<double> cd;
-    fingersmc::SlidingModeController<float> cf{fingersmc::SlidingModeController<float>::Options{}};
-    REQUIRE(fingersmc::SlidingModeController<float>::validate(cf.options()).ok());
-    fingersmc::JointState<double> xd;
-    fingersmc::ReferenceSample<double> rd;
-    xd.theta = VecD(0.2, 0.3, 0.1);
-    cd.reset(xd.theta);
-    cf.reset(xd.theta.cast<float>());
-    for (int k = 0; k < 200; ++k) {
-      const double t = 1e-3 * k;
-      rd.theta = VecD(0.2 + 0.5 * t, 0.3 + t, 0.1 + 0.3 * t);
-      rd.omega = VecD(0.5, 1.0, 0.3);
-      xd.theta = VecD(0.2 + 0.45 * t, 0.3 + 0.9 * t, 0.1 + 0.31 * t);
-      xd.omega = VecD(0.45, 0.9, 0.31);
-      fingersmc::JointState<float> xf;
-      xf.theta = xd.theta.cast<float>();
-      xf.omega = xd.omega.cast<float>();
-      fingersmc::ReferenceSample<float> rf;
-      rf.theta = rd.theta.cast<float>();
-      rf.omega = rd.omega.cast<float>();
-      fingersmc::TendonForces<double> fd;
-      fingersmc::TendonForces<float> ff;
-      const VecD ud = cd.step(xd, rd, fd);
-      const VecF uf = cf.step(xf, rf, ff);
-      w.controller = std::max(w.controller, relDiff(uf, ud));
-    }
-  }
+  w.controller = controllerDifference();
   // Tolerances: about 10 times the worst case measured over these 2000
   // states (float epsilon is 1.2e-7; measured values in brackets).
   // Positions, Jacobians, M, N and R are sums of a few rounded products of

@@ -103,6 +103,36 @@ std::string formatSeconds(double t) {
   return os.str();
 }
 
+/// The columns the reader takes, in this order: t_s and the three joints.
+constexpr std::size_t kWanted = 1 + kJoints;
+constexpr std::array<const char*, kWanted> kWantedColumns = {kTimeColumn, kJointColumns[0], kJointColumns[1],
+                                                             kJointColumns[2]};
+
+/// The field index of each wanted column in the header row on line
+/// line_no; a column missing or given twice is an InputError.
+std::array<std::size_t, kWanted> findColumns(const std::vector<std::string_view>& fields,
+                                             const std::string& name, int line_no) {
+  std::array<std::size_t, kWanted> column{};
+  for (std::size_t w = 0; w < kWanted; ++w) {
+    std::size_t found = fields.size();
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      if (fields[f] != kWantedColumns[w]) continue;
+      if (found != fields.size()) {
+        throw InputError(name, line_no, kWantedColumns[w],
+                         "column given twice (fields " + std::to_string(found + 1) + " and " +
+                             std::to_string(f + 1) + ")");
+      }
+      found = f;
+    }
+    if (found == fields.size()) {
+      throw InputError(name, line_no, kWantedColumns[w],
+                       "missing column (the header has: " + joined(fields) + ")");
+    }
+    column[w] = found;
+  }
+  return column;
+}
+
 }  // namespace
 
 ReferenceData parseReferenceCsv(std::string_view text, const std::string& name) {
@@ -112,11 +142,8 @@ ReferenceData parseReferenceCsv(std::string_view text, const std::string& name) 
   constexpr std::string_view kBom = "\xEF\xBB\xBF";
   if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
 
-  // Column indices of t_s and the three joints in the file.
-  constexpr std::size_t kWanted = 1 + kJoints;
-  const std::array<const char*, kWanted> wanted = {kTimeColumn, kJointColumns[0], kJointColumns[1],
-                                                   kJointColumns[2]};
-  std::array<std::size_t, kWanted> column{};
+  const auto& wanted = kWantedColumns;
+  std::array<std::size_t, kWanted> column{};  // field index of t_s and the three joints
   std::size_t field_count = 0;
   bool have_header = false;
   int header_line = 0;
@@ -139,23 +166,7 @@ ReferenceData parseReferenceCsv(std::string_view text, const std::string& name) 
       have_header = true;
       header_line = line_no;
       field_count = fields.size();
-      for (std::size_t w = 0; w < kWanted; ++w) {
-        std::size_t found = fields.size();
-        for (std::size_t f = 0; f < fields.size(); ++f) {
-          if (fields[f] != wanted[w]) continue;
-          if (found != fields.size()) {
-            throw InputError(name, line_no, wanted[w],
-                             "column given twice (fields " + std::to_string(found + 1) + " and " +
-                                 std::to_string(f + 1) + ")");
-          }
-          found = f;
-        }
-        if (found == fields.size()) {
-          throw InputError(name, line_no, wanted[w],
-                           "missing column (the header has: " + joined(fields) + ")");
-        }
-        column[w] = found;
-      }
+      column = findColumns(fields, name, line_no);
       continue;
     }
 
