@@ -4,7 +4,9 @@
 // drive, and the sensor model's portable noise.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "fingersmc/sim/measurement.hpp"
 #include "fingersmc/sim/scenario.hpp"
@@ -145,7 +147,7 @@ TEST_CASE("scenario options are validated field by field, with nested names") {
   o.model_scale = -1.0;
   o.plant.rtol = -1.0;
   o.plant.params.mass_kg(0) = 0.0;
-  o.smc.gamma_per_s(2) = 0.0;
+  std::get<fingersmc::SlidingModeController<double>::Options>(o.controller).gamma_per_s(2) = 0.0;
   o.allocation.pretension_N = -1.0;
   o.measurement.angle_noise_std_rad = -1.0;
   o.reference.half_span_s = 0.0;
@@ -197,6 +199,12 @@ TEST_CASE("driving through the tendons equals driving by u without limits, and a
   // Limit the PIP flexor to half its peak: the plant sees the clipped force.
   const TrackingSummary s = summarize(direct, 1.0);
   o.allocation.max_flexor_N(1) = 0.5 * s.peak_flexor_N(1);
+  // So starved, the PIP loses control and spins beyond a revolution: by
+  // default the run stops as diverged ...
+  CHECK_THROWS_AS(runScenario(o), DivergenceError);
+  // ... and with the bounds lifted it shows what the clipped force did.
+  o.divergence.max_abs_angle_rad = std::numeric_limits<double>::infinity();
+  o.divergence.max_consecutive_faults = 0;
   const ScenarioResult limited = runScenario(o);
   CHECK(limited.clipped_samples > 0);
   CHECK(summarize(limited, 1.0).max_error_deg(1) > 2 * s.max_error_deg(1));
@@ -289,28 +297,15 @@ TEST_CASE("the runner drives the selected controller with the scenario's dt, mod
   o.duration_s = 0.6;
   o.dt_s = 0.5e-3;  // not the controllers' default: the runner must put it in
   double worst_max_error_deg = 0;
-  for (ControllerKind k :
-       {ControllerKind::smc, ControllerKind::smc_model, ControllerKind::ctc, ControllerKind::pid}) {
-    o.controller = k;
+  // Every controller of the registry, so that a new one is covered here too.
+  fingersmc::forEachType(fingersmc::ControllerTypes<double>{}, [&](auto tag) {
+    using C = typename decltype(tag)::type;
+    o.controller = typename C::Options{};
     const ScenarioResult r = runScenario(o);
     // Exact replay: the same arithmetic on the same inputs, so 0 up to
     // nothing; 1e-15 N m allows for nothing but a reordering by the compiler.
-    double d = 0;
-    switch (k) {
-      case ControllerKind::smc:
-        d = replayDifference<fingersmc::SlidingModeController<double>>(r, o, o.smc);
-        break;
-      case ControllerKind::smc_model:
-        d = replayDifference<fingersmc::ModelSlidingModeController<double>>(r, o, o.smc_model);
-        break;
-      case ControllerKind::ctc:
-        d = replayDifference<fingersmc::ComputedTorqueController<double>>(r, o, o.ctc);
-        break;
-      case ControllerKind::pid:
-        d = replayDifference<fingersmc::PidController<double>>(r, o, o.pid);
-        break;
-    }
-    INFO("controller " << toString(k));
+    const double d = replayDifference<C>(r, o, std::get<typename C::Options>(o.controller));
+    INFO("controller " << controllerName(o.controller));
     CHECK(d <= 1e-15);
     CHECK(r.controller_faults == 0);
     // Every baseline tracks (stable loop): within 5 deg on every joint.
@@ -321,6 +316,116 @@ TEST_CASE("the runner drives the selected controller with the scenario's dt, mod
     const TraceRow& row = r.rows[100];
     const Vec sigma = 50.0 * (row.theta_ref - row.theta) + (o.reference.evaluate(row.t_s).omega - row.omega);
     CHECK((row.sigma - sigma).norm() <= 1e-9 * (1 + sigma.norm()));
-  }
+  });
   CHECK(worst_max_error_deg > 0.0);
+}
+
+TEST_CASE("a run that leaves the physical range stops with the sample, time, joint and angle") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  // Without the filter (T = 0) the paper's controller feeds u_{k-1} back
+  // unfiltered and the sampled loop spins the finger.
+  std::get<fingersmc::SlidingModeController<double>::Options>(o.controller).filter_tau_s = 0.0;
+  std::vector<TraceRow> rows;
+  bool stopped = false;
+  try {
+    runScenario(o, [&rows](const TraceRow& r) { rows.push_back(r); });
+  } catch (const DivergenceError& e) {
+    stopped = true;
+    INFO(e.what());
+    CHECK(e.kind() == DivergenceKind::angle);
+    CHECK(e.flagName() == "DIVERGED");
+    REQUIRE(e.joint() >= 0);
+    // The sink got every row up to and including the one that diverged.
+    REQUIRE(static_cast<long>(rows.size()) == e.sample() + 1);
+    CHECK(e.time_s() == rows.back().t_s);
+    CHECK(e.value() == rows.back().theta(e.joint()));
+    CHECK(std::abs(e.value()) > 2 * 3.141592653589793);
+    for (std::size_t k = 0; k + 1 < rows.size(); ++k)
+      CHECK(rows[k].theta.cwiseAbs().maxCoeff() <= 2 * 3.141592653589793);
+    const std::string what = e.what();
+    CHECK(what.find("sample " + std::to_string(e.sample())) != std::string::npos);
+    CHECK(what.find(e.joint() == 0 ? "MCP" : (e.joint() == 1 ? "PIP" : "DIP")) != std::string::npos);
+  }
+  CHECK(stopped);
+  // The same run with the bound lifted goes further than where it stopped.
+  o.divergence.max_abs_angle_rad = std::numeric_limits<double>::infinity();
+  long rows_unbounded = 0;
+  try {
+    runScenario(o, [&rows_unbounded](const TraceRow&) { ++rows_unbounded; });
+  } catch (const SimulationError&) {
+  }
+  CHECK(rows_unbounded > static_cast<long>(rows.size()));
+}
+
+TEST_CASE("a controller that rejects every measurement stops the run after the configured count") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.duration_s = 0.3;
+  o.plant.integrator = Integrator::erk;
+  o.measurement.angle_noise_std_rad = 1e308;  // every measurement absurd: every step faults
+  o.divergence.max_consecutive_faults = 40;
+  long rows = 0;
+  bool stopped = false;
+  try {
+    runScenario(o, [&rows](const TraceRow&) { ++rows; });
+  } catch (const DivergenceError& e) {
+    stopped = true;
+    CHECK(e.kind() == DivergenceKind::faulting);
+    CHECK(e.sample() == 39);  // faults from k = 0: the 40th is at k = 39
+    CHECK(e.value() == 40.0);
+    CHECK(rows == 40);
+  }
+  CHECK(stopped);
+}
+
+TEST_CASE("divergence bounds are validated by name") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.divergence.max_abs_angle_rad = std::numeric_limits<double>::quiet_NaN();
+  o.divergence.max_consecutive_faults = -1;
+  const std::string text = describe(ScenarioOptions::validate(o));
+  CHECK(text.find("divergence.max_abs_angle_rad") != std::string::npos);
+  CHECK(text.find("divergence.max_consecutive_faults") != std::string::npos);
+  o.divergence.max_abs_angle_rad = 0.0;
+  o.divergence.max_consecutive_faults = 0;
+  CHECK(describe(ScenarioOptions::validate(o)).find("max_consecutive_faults") == std::string::npos);
+  CHECK(describe(ScenarioOptions::validate(o)).find("divergence.max_abs_angle_rad") != std::string::npos);
+}
+
+TEST_CASE("a float controller sees the state rounded to float and drives the double plant") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.duration_s = 0.6;
+  const ScenarioResult dbl = runScenario(o);
+  o.controller_scalar = ControllerScalar::float32;
+  REQUIRE(ScenarioOptions::validate(o).ok());
+  const ScenarioResult flt = runScenario(o);
+  // Replay: a float controller built here by hand from the paper defaults,
+  // fed the trace's true state rounded to float, gives the trace's u bit
+  // for bit (a perfect sensor; the runner rounds exactly so).
+  fingersmc::SlidingModeController<float>::Options fo;
+  fo.model = o.plant.params.cast<float>();
+  fingersmc::SlidingModeController<float> c(fo);
+  c.reset(flt.rows.front().theta.cast<float>());
+  long differing = 0;
+  for (const TraceRow& row : flt.rows) {
+    const auto ref = o.reference.evaluate(row.t_s);
+    const JointState<float> x{row.theta.cast<float>(), row.omega.cast<float>()};
+    const fingersmc::ReferenceSample<float> r{ref.theta.cast<float>(), ref.omega.cast<float>(),
+                                              ref.alpha.cast<float>()};
+    differing += c.step(x, r).cast<double>() == row.u ? 0 : 1;
+  }
+  CHECK(differing == 0);
+  // float against double: the same run to float precision, but not the
+  // same numbers (so the float path is really taken).
+  const TrackingSummary sd = summarize(dbl, o.plant.fault.time_s), sf = summarize(flt, o.plant.fault.time_s);
+  CHECK((sd.max_error_deg - sf.max_error_deg).cwiseAbs().maxCoeff() < 1e-3);
+  CHECK(dbl.rows.back().theta != flt.rows.back().theta);
+}
+
+TEST_CASE("a float controller's options are validated in float") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.dt_s = 1e-46;  // a positive double that is 0 in float
+  o.duration_s = 1e-44;
+  o.max_samples = 1000;
+  REQUIRE(describe(ScenarioOptions::validate(o)).find("smc.dt_s") == std::string::npos);
+  o.controller_scalar = ControllerScalar::float32;
+  CHECK(describe(ScenarioOptions::validate(o)).find("smc.dt_s") != std::string::npos);
 }

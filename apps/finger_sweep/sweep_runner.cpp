@@ -48,10 +48,7 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   model.viscous_Nms = model.viscous_Nms.cwiseProduct(draw.viscous_scale);
   o.controller_model_from_plant = false;
   o.model_scale = 1.0;
-  o.smc.model = model;  // only the selected controller's model is used
-  o.smc_model.model = model;
-  o.ctc.model = model;
-  o.pid.model = model;
+  std::visit([&model](auto& own) { own.model = model; }, o.controller);
 
   o.measurement.angle_noise_std_rad = draw.angle_noise_std_rad;
   o.measurement.rate_noise_std_rad_s = draw.rate_noise_std_rad_s;
@@ -84,6 +81,11 @@ SweepRow runOne(const SweepOptions& options, const fingersmc::PolynomialReferenc
     row.stats = result.stats;
     row.within_bounds = (row.summary.max_error_deg.array() <= options.bounds_deg.array()).all();
     return row;
+  } catch (const sim::DivergenceError& e) {
+    row.status = "diverged";  // left the physical range or faulted too long (sim/divergence.hpp)
+    row.controller_faults = e.counters().controller_faults;
+    row.clipped_samples = e.counters().clipped_samples;
+    row.stats = e.counters().stats;
   } catch (const sim::SimulationError& e) {
     row.status = e.flagName().empty() ? "simulation_error" : e.flagName();
   } catch (const std::invalid_argument&) {

@@ -112,7 +112,7 @@ bool checkPositive(ValidationReport& r, const char* field, Scalar x, int index =
   return ok;
 }
 
-/// An optional upper limit on a magnitude: positive, infinity for none.
+/// An optional upper limit on a magnitude: positive, infinity for no limit.
 template <class Scalar>
 bool checkLimit(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
   const bool ok = x > Scalar(0);
@@ -121,7 +121,7 @@ bool checkLimit(ValidationReport& r, const char* field, Scalar x, int index = -1
 }
 
 /// An optional bound that may also be zero (the quantity it bounds is then
-/// held at zero): not negative, infinity for none.
+/// held at zero): not negative, infinity for no limit.
 template <class Scalar>
 bool checkNonNegativeLimit(ValidationReport& r, const char* field, Scalar x, int index = -1) noexcept {
   const bool ok = x >= Scalar(0);

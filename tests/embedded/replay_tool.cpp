@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Host side of the embedded replay (the controller on the emulated
-// Cortex-M4F against the host's closed loop).
+// Host side of the embedded replay.
 //
 //   replay_tool generate <reference.csv> <replay_data.cpp>
 //       Runs the default scenario (spec 7: sixth-order fit, 1 kHz, paper
