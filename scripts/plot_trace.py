@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Turn a finger_sim trace into PNG figures like the paper's (issue 4).
+"""Turn a finger_sim trace into PNG figures like the paper's.
 
     /usr/bin/python3 scripts/plot_trace.py TRACE [--data CSV] [--outdir DIR]
 
-Writes into DIR (default: the trace's folder):
+Writes into DIR (default: the trace's folder; created when missing):
   fig6_reference_fit.png    the fitted reference against the data points (paper Fig. 6)
   fig7_fault_torque.png     the PIP fault torque tau_fault_2 (paper Fig. 7)
   fig8_joint_angles.png     reference and actual joint angles, tracking errors (paper Fig. 8)
@@ -108,7 +108,7 @@ def main(argv):
     p.add_argument("--data", default=None,
                    help="reference data CSV (t_s,mcp_deg,pip_deg,dip_deg) for Fig. 6; default: "
                         "the repository's data/index_finger_closing.csv when it exists; 'none' to omit")
-    p.add_argument("--outdir", default=None, help="folder for the PNGs (default: the trace's folder)")
+    p.add_argument("--outdir", default=None, help="folder for the PNGs, created when missing (default: the trace's folder)")
     p.add_argument("--lengths", default=None,
                    help="link lengths L1,L2,L3 [m] for the reference fingertip (default: Table 1)")
     p.add_argument("--dpi", type=int, default=120, help="resolution of the PNGs (default 120)")
@@ -131,8 +131,14 @@ def main(argv):
         if data_path is not None and data_path != "none":
             data = read_csv(data_path, DATA_COLUMNS, "reference data")
         outdir = args.outdir if args.outdir is not None else (os.path.dirname(args.trace) or ".")
-        if not os.path.isdir(outdir):
-            raise InputError(f"--outdir: folder '{outdir}' does not exist")
+        # Created only once every input has been read, so that bad input
+        # leaves nothing behind.
+        if os.path.exists(outdir) and not os.path.isdir(outdir):
+            raise InputError(f"--outdir: '{outdir}' exists and is not a folder")
+        try:
+            os.makedirs(outdir, exist_ok=True)
+        except OSError as e:
+            raise InputError(f"--outdir: cannot create folder '{outdir}': {e.strerror}")
     except InputError as e:
         print(f"plot_trace.py: {e}", file=sys.stderr)
         return 2

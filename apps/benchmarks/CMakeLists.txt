@@ -1,4 +1,4 @@
-# Google Benchmark suite (issue 6; docs/performance.md). Timings are never
+# Google Benchmark suite (docs/performance.md). Timings are never
 # tests: ctest only runs each binary briefly (label "benchmark_smoke") so
 # that the suite cannot rot.
 find_package(benchmark 1.7 REQUIRED)
@@ -79,6 +79,21 @@ if(FINGERSMC_BENCH_PEERS)
   if(_peer_defs)
     fingersmc_add_benchmark(fingersmc_bench_peers SOURCES ${_peer_sources} LIBS ${_peer_libs})
     target_compile_definitions(fingersmc_bench_peers PRIVATE ${_peer_defs})
+    # Each peer built in must appear once in the JSON's context (and no
+    # context key may be refused as a duplicate).
+    if(FINGERSMC_BUILD_TESTS)
+      set(_peer_expect "")
+      foreach(_def IN LISTS _peer_defs)
+        string(REPLACE "FINGERSMC_BENCH_HAVE_PINOCCHIO" "Pinocchio" _def "${_def}")
+        string(REPLACE "FINGERSMC_BENCH_HAVE_MUJOCO" "MuJoCo" _def "${_def}")
+        list(APPEND _peer_expect --expect ${_def})
+      endforeach()
+      find_program(FINGERSMC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+      add_test(NAME fingersmc_bench_peers_context
+        COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_peer_context.py
+                $<TARGET_FILE:fingersmc_bench_peers> ${_peer_expect})
+      set_tests_properties(fingersmc_bench_peers_context PROPERTIES LABELS "benchmark_smoke" TIMEOUT 300)
+    endif()
   endif()
 endif()
 

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #ifndef FINGERSMC_BENCH_CXX_FLAGS
 #define FINGERSMC_BENCH_CXX_FLAGS "unknown"
@@ -45,6 +46,24 @@ inline void addBuildContext() {
 #else
   benchmark::AddCustomContext("fingersmc_math_errno", "on (default)");
 #endif
+}
+
+/// The peers as one context value, "Pinocchio 4.1.0, MuJoCo 2.2.2": Google
+/// Benchmark keeps one value per key and refuses (with a message on every
+/// run) a second AddCustomContext of a key, so the peers share one entry.
+inline std::string peerList(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& name : names) {
+    if (!list.empty()) list += ", ";
+    list += name;
+  }
+  return list;
+}
+
+/// Records the peers that passed the agreement check (the ones timed) under
+/// the key "peers", once per run; nothing when none passed.
+inline void addPeerContext(const std::vector<std::string>& names) {
+  if (!names.empty()) benchmark::AddCustomContext("peers", peerList(names));
 }
 
 }  // namespace fingersmc::bench

@@ -26,7 +26,7 @@ namespace fingersmc::bench {
 namespace {
 
 /// The three sin/cos pairs and the addition theorems: the floor of every
-/// configuration-dependent quantity (issue 6).
+/// configuration-dependent quantity.
 template <class Scalar>
 void BM_trig(benchmark::State& st) {
   const auto pool = makeInputPool<Scalar>();

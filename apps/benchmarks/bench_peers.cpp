@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // fingersmc against Pinocchio and MuJoCo on the identical three-link finger,
-// in one process (issue 6). At start-up every peer must agree with
+// in one process. At start-up every peer must agree with
 // fingersmc on M, C, G and the forward dynamics at many random states; a
 // peer that disagrees is not timed, and the program exits non-zero.
 //
@@ -162,14 +162,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   bool all_agree = true;
+  std::vector<std::string> timed;
   for (const Peer& p : peers) {
     if (agrees(p, model, 1000)) {
       p.registerBenchmarks();
-      benchmark::AddCustomContext("peer", p.name);
+      timed.emplace_back(p.name);
     } else {
       all_agree = false;
     }
   }
+  addPeerContext(timed);
   benchmark::RegisterBenchmark("BM_fingersmc_massMatrix", BM_fingersmc_massMatrix);
   benchmark::RegisterBenchmark("BM_fingersmc_coriolisPlusGravity", BM_fingersmc_coriolisPlusGravity);
   benchmark::RegisterBenchmark("BM_fingersmc_inverseDynamics", BM_fingersmc_inverseDynamics);

@@ -52,7 +52,7 @@ def medians(doc, field="cpu_time"):
 def context_lines(doc):
     c = doc.get("context", {})
     keys = ["host_name", "num_cpus", "mhz_per_cpu", "fingersmc_compiler", "fingersmc_cxx_flags",
-            "fingersmc_math_errno", "peer", "date"]
+            "fingersmc_math_errno", "peers", "date"]
     return [f"- {k}: {c[k]}" for k in keys if k in c]
 
 
