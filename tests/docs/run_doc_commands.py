@@ -4,8 +4,8 @@
 as written, and checks the figures tied to them (ctest `docs_commands`).
 
 Which text is a command, and the two markers (`# not run by the docs test:
-REASON` and `# expect: TEXT`), are defined in doc_commands.py; the README's
-Tests section and docs/testing-docs.md say the same for a writer of docs.
+REASON` and `# expect: TEXT`), are defined in doc_commands.py; README.md,
+"The documented commands are tested", says the same for a writer of docs.
 
 The commands run one by one, in page order, each by `bash -e -o pipefail`
 from the top folder of a scratch copy of the tree (the files git tracks,
@@ -34,9 +34,6 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import doc_commands  # noqa: E402
-
-DOC_GLOBS = ("README.md", "docs", "data/README.md")
-
 
 def doc_files(source):
     """README.md, docs/*.md and data/README.md, relative to the top folder."""
@@ -167,9 +164,8 @@ def main():
             print(f"{'FAIL' if failure else 'ok  '} {dt:6.1f} s  {c.where()}  {c.one_line(100)}", flush=True)
             if failure:
                 failures.append(failure)
-        if not a.only:
-            for p in not_ignored(a.source, new_paths(scratch, before)):
-                failures.append(f".gitignore: the documented commands create '{p}', which it does not cover")
+        for p in not_ignored(a.source, new_paths(scratch, before)):
+            failures.append(f".gitignore: the documented commands create '{p}', which it does not cover")
     finally:
         if a.keep:
             print(f"scratch copy kept: {scratch}")
