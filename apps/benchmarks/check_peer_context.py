@@ -11,8 +11,10 @@ context "peers" does not name each expected peer exactly once.
 
 import argparse
 import json
+import os
 import subprocess
 import sys
+import tempfile
 
 
 def main():
@@ -20,8 +22,18 @@ def main():
     ap.add_argument("bench", help="the fingersmc_bench_peers binary")
     ap.add_argument("--expect", action="append", default=[], help="a peer's name (without its version)")
     a = ap.parse_args()
-    p = subprocess.run([a.bench, "--benchmark_filter=BM_fingersmc_massMatrix", "--benchmark_min_time=0.001",
-                        "--benchmark_format=json"], capture_output=True, text=True, timeout=300)
+    # The JSON goes to a file: the agreement lines of the start-up check go
+    # to stdout with the console report.
+    fd, out = tempfile.mkstemp(suffix=".json")
+    os.close(fd)
+    try:
+        p = subprocess.run([a.bench, "--benchmark_filter=BM_fingersmc_massMatrix", "--benchmark_min_time=0.001",
+                            f"--benchmark_out={out}", "--benchmark_out_format=json"],
+                           capture_output=True, text=True, timeout=300)
+        with open(out) as f:
+            doc = json.load(f) if p.returncode == 0 else {}
+    finally:
+        os.unlink(out)
     if p.returncode != 0:
         print(f"check_peer_context.py: {a.bench} exited {p.returncode}: {p.stderr.strip()[-200:]}")
         return 1
@@ -29,7 +41,7 @@ def main():
         print("check_peer_context.py: the benchmark added a context key twice: "
               + next(ln for ln in (p.stdout + p.stderr).splitlines() if "Failed to add" in ln))
         return 1
-    peers = json.loads(p.stdout).get("context", {}).get("peers", "")
+    peers = doc.get("context", {}).get("peers", "")
     names = [n.strip() for n in peers.split(",") if n.strip()]
     for want in a.expect:
         hits = [n for n in names if n.split()[0] == want]
