@@ -35,8 +35,8 @@ Markers, both visible to the reader as shell comments:
   runs with run_doc_commands.py --include-long.
 - `# expect: TEXT` on its own line after a command ties a figure to it: some
   line of the command's output (stdout and stderr) must hold TEXT's words
-  and numbers in that order, next to each other. Punctuation (, / : % ( ))
-  is ignored; a word must be equal; a number of the output must equal the
+  and numbers in that order, next to each other ("..." in TEXT: any words
+  in between, on the same line). Punctuation (, / : % ( )) is ignored; a word must be equal; a number of the output must equal the
   doc's number when rounded to the doc's digits (0.77 matches 0.7728, 24.9
   matches 24.9, 6.6e-10 matches 6.62e-10; 0.78 does not match 0.7728).
 """
@@ -216,14 +216,28 @@ def token_matches(doc, out):
     return doc == out
 
 
+def find_run(want, have, start):
+    """First index >= start where the tokens `want` follow each other in `have`."""
+    for i in range(start, len(have) - len(want) + 1):
+        if all(token_matches(w, h) for w, h in zip(want, have[i:i + len(want)])):
+            return i
+    return None
+
+
 def expect_found(expect, output):
-    """True when some line of `output` holds the words and numbers of `expect`."""
-    want = tokens(expect)
-    if not want:
+    """True when some line of `output` holds the words and numbers of `expect`
+    next to each other, or, across a "...", in that order with any in between."""
+    parts = [tokens(p) for p in expect.split("...")]
+    parts = [p for p in parts if p]
+    if not parts:
         return False
     for line in output.splitlines():
-        have = tokens(line)
-        for i in range(len(have) - len(want) + 1):
-            if all(token_matches(w, h) for w, h in zip(want, have[i:i + len(want)])):
-                return True
+        have, pos = tokens(line), 0
+        for want in parts:
+            i = find_run(want, have, pos)
+            if i is None:
+                break
+            pos = i + len(want)
+        else:
+            return True
     return False

@@ -95,10 +95,10 @@ def test_matching():
            "| smc-model | 1000 | 0 (0.0 %) | 0 | 8e+03 / 115 |\n")
     good = ["max, whole run 0.0624 0.1884 0.2375", "max whole run 0.062 0.188 0.24", "24.9 per sample",
             "2 root events", "0.0623989515 0.1883805998", "| smc-model | 1000 | 0 (0.0 %) | 0 | 8e+03 / 115 |",
-            "0.06 / 0.19"]
+            "0.06 / 0.19", "solver: ... 24.9 per sample ... 2 root", "max ... 0.2375"]
     bad = ["max, whole run 0.0625 0.1884 0.2375", "max, whole run 0.1884", "0.0624 0.2375",
            "24.8 per sample", "3 root events", "0.0623989516", "| smc | 1000 |", "0.0624 0.1884 0.2375 0.1",
-           "9e+03 / 115", ""]
+           "9e+03 / 115", "", "...", "0.2375 ... max", "solver: ... 3 root events"]
     for e in good:
         check(dc.expect_found(e, out), f"'{e}' is found")
     for e in bad:
