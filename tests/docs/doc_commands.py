@@ -7,7 +7,9 @@ docs/*.md and data/README.md):
 1. Every line of a fenced block whose info string is sh, bash, shell or
    console (in a console block, only the lines that start with "$ ", the
    prompt removed; the other lines are its output). Lines that only hold a
-   comment are not commands.
+   comment are not commands. A block whose first line is a "#!" line is the
+   text of a script file (to save, or to submit to a batch system), not
+   commands to run.
 2. In an indented code block (four spaces, after a blank line, not inside a
    list item), every line that starts like a command: with a program of
    the tree (see 3), a "$ " prompt (removed), or one of the tools of 3 or
@@ -168,7 +170,8 @@ def extract(path, content):
             while i < len(lines) and not lines[i].lstrip().startswith(marker):
                 body.append((i + 1, lines[i]))
                 i += 1
-            if lang in FENCE_LANGS:
+            script = bool(body) and body[0][1].startswith("#!")
+            if lang in FENCE_LANGS and not script:
                 commands.extend(block_commands(path, body, "console" if lang == "console" else "fenced"))
             i, prev_blank = i + 1, False
             continue

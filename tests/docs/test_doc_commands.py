@@ -51,6 +51,12 @@ Text.
 $ ctest --test-dir build -L docs
 100% tests passed
 ```
+
+```bash
+#!/bin/bash
+# a job script: saved, not run
+exec build/bin/finger_sweep --runs 10
+```
 """
 
 
