@@ -1,15 +1,16 @@
 # The mps2-an386 board (QEMU's Cortex-M4 with FPU) as a CMake function:
 #   include(<fingersmc>/cmake/boards/mps2-an386/board.cmake)
 #   fingersmc_board_executable(my_image main.c ...)
-# builds an ELF with this board's start-up code, semihosting console and
-# linker script. Porting to a real part: copy this folder, change the
+# builds an ELF with this board's start-up code, semihosting console, UART0
+# driver (uart.h) and linker script. Porting to a real part: copy this folder, change the
 # MEMORY lines of the linker script and the vector table, and replace
 # board.c (console, exit, timer) by the part's drivers (docs/embedded.md).
 set(FINGERSMC_BOARD_DIR ${CMAKE_CURRENT_LIST_DIR})
 
 add_library(fingersmc_board_mps2_an386 STATIC
   ${FINGERSMC_BOARD_DIR}/startup.c
-  ${FINGERSMC_BOARD_DIR}/board.c)
+  ${FINGERSMC_BOARD_DIR}/board.c
+  ${FINGERSMC_BOARD_DIR}/uart.c)
 target_include_directories(fingersmc_board_mps2_an386 PUBLIC ${FINGERSMC_BOARD_DIR})
 
 function(fingersmc_board_executable name)

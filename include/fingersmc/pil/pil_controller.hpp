@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The firmware's controller seen from the host (host only): the
+// processor-in-the-loop protocol (protocol.h, messages.h) over a Target,
+// lock-step, one state and one command per sample, each answer awaited
+// for at most a per-sample timeout.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "fingersmc/pil/pil_error.hpp"
+#include "fingersmc/pil/smc_options_wire.hpp"
+#include "fingersmc/pil/target.hpp"
+
+namespace fingersmc::pil {
+
+/// What the firmware reported in its handshake and options answer.
+struct PilIdentity {
+  std::uint16_t version = 0;         ///< its protocol version
+  std::uint8_t scalar = 0;           ///< FINGERSMC_PIL_SCALAR_*
+  std::uint32_t build_id = 0;        ///< its source revision
+  std::uint32_t controllers = 0;     ///< bit (1 << kind) per kind it runs
+  std::uint32_t options_digest = 0;  ///< digest of the options it runs (equal to the host's)
+};
+
+/// One sample's answer of the firmware.
+struct PilCommand {
+  long k = 0;
+  JointVector<float> u_Nm = JointVector<float>::Zero();
+  TendonForces<float> forces{};
+  JointVector<float> sigma_rad_s = JointVector<float>::Zero();
+  JointVector<float> u_eq_hat_Nm = JointVector<float>::Zero();
+  Status status = Status::ok;
+  Status allocation_status = Status::ok;
+  bool fault = false;
+  std::uint32_t fault_count = 0;
+  std::uint32_t step_ticks = 0;  ///< the step's duration in the firmware's tick (SysTick clocks)
+};
+
+class PilController {
+ public:
+  /// `sample_timeout`: longest wait for each answer in the run;
+  /// `handshake_timeout`: for the first answer (a target that boots).
+  explicit PilController(Target& target, std::chrono::milliseconds sample_timeout = std::chrono::seconds(2),
+                         std::chrono::milliseconds handshake_timeout = std::chrono::seconds(10));
+
+  /// Hello until the firmware answers (boot announcements are skipped),
+  /// checks its protocol version and scalar type, sends `options` and
+  /// checks the digest of the options it runs against the host's.
+  PilIdentity handshake(const SmcOptions& options);
+  /// Controller reset at th(0) (sample 0 of a run, before its step).
+  void reset(const JointVector<float>& theta0_rad);
+  /// One sample: sends state k, returns the firmware's command for k.
+  PilCommand step(long k, const JointState<float>& measured, const ReferenceSample<float>& reference);
+
+ private:
+  struct Frame {
+    std::uint8_t type = 0;
+    std::uint16_t seq = 0;
+    std::vector<std::uint8_t> payload;
+  };
+  void send(std::uint8_t type, const std::uint8_t* payload, std::size_t n);
+  /// The next frame into `out`; false at the deadline; a frame that fails
+  /// to decode throws PilError at `sample`.
+  bool tryReceive(Clock::time_point deadline, long sample, Frame& out);
+  /// The answer of type `expected` to the frame just sent, within
+  /// `timeout`; checks the sequence number and turns boot handshakes and
+  /// error messages into PilError.
+  Frame expect(std::uint8_t expected, long sample, std::chrono::milliseconds timeout);
+
+  Target& target_;
+  std::chrono::milliseconds sample_timeout_, handshake_timeout_;
+  std::uint16_t tx_seq_ = 0;
+  bool have_rx_seq_ = false;
+  std::uint16_t next_rx_seq_ = 0;
+  std::vector<std::uint8_t> pending_;  // received bytes not yet framed
+};
+
+}  // namespace fingersmc::pil
