@@ -5,3 +5,86 @@ set(FINGERSMC_PIL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/embedded)
 
 # ---- the protocol alone (host, no QEMU) -----------------------------------
 fingersmc_add_test(test_pil_protocol SOURCES ${FINGERSMC_PIL_DIR}/pil_protocol_test.cpp LABELS "pil")
+
+# ---- the closed-loop driver (host + firmware over the link) -----------------
+if(TARGET fingersmc::sim AND TARGET fingersmc::io AND TARGET fingersmc::pil)
+  add_executable(fingersmc_pil_loop
+    ${FINGERSMC_PIL_DIR}/pil_loop.cpp ${FINGERSMC_PIL_DIR}/pil_closed_loop.cpp
+    ${FINGERSMC_PIL_DIR}/pil_compare.cpp ${FINGERSMC_PIL_DIR}/pil_fault_target.cpp)
+  target_link_libraries(fingersmc_pil_loop PRIVATE fingersmc::pil fingersmc::sim fingersmc::io fingersmc::core
+    fingersmc_warnings)
+  # Its float controller is the reference of the bit-equality runs: no FMA
+  # contraction whatever the host's default or -march (as the exact image).
+  target_compile_options(fingersmc_pil_loop PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+endif()
+
+# ---- on QEMU: the firmware images, the closed loop, faults, serial path ----
+if(TARGET fingersmc_pil_loop AND FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITIZE)
+  set(_pil_bin ${CMAKE_CURRENT_BINARY_DIR}/pil-cm4)
+  set(_pil_csv ${PROJECT_SOURCE_DIR}/data/index_finger_closing.csv)
+  set(_pil_loop $<TARGET_FILE:fingersmc_pil_loop>)
+  set(_pil_check bash ${FINGERSMC_PIL_DIR}/pil_check.sh)
+  set(_pil_exact ${_pil_bin}/pil_firmware_exact.elf)
+
+  # Cross-compiles apps/pil_firmware, fails on heap, new or exception
+  # symbols, prints flash and RAM.
+  add_test(NAME pil_cross_build COMMAND bash ${FINGERSMC_PIL_DIR}/pil_cross_build.sh ${PROJECT_SOURCE_DIR} ${_pil_bin})
+  set_tests_properties(pil_cross_build PROPERTIES
+    LABELS "embedded;pil" SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fingersmc_pil_images)
+
+  # fingersmc_pil_add_qemu_test(NAME STATUS REGEX PATH|NOPATH ARGS...): one
+  # run of pil_loop under pil_check.sh (status, one-line message, no QEMU
+  # left behind). Skipped without QEMU, except the test that removes it.
+  find_program(FINGERSMC_QEMU_SYSTEM_ARM qemu-system-arm)
+  function(fingersmc_pil_add_qemu_test name status regex path_mode)
+    add_test(NAME ${name} COMMAND ${_pil_check} ${status} ${regex} ${path_mode} ${_pil_loop} --csv ${_pil_csv} ${ARGN})
+    set_tests_properties(${name} PROPERTIES LABELS "embedded;pil" TIMEOUT 150 FIXTURES_REQUIRED fingersmc_pil_images)
+    if(NOT FINGERSMC_QEMU_SYSTEM_ARM AND path_mode STREQUAL "path")
+      set_tests_properties(${name} PROPERTIES DISABLED ON)
+    endif()
+  endfunction()
+
+  # Closed loop, bit-equal to the host's float SMC (both -ffp-contract=off):
+  # the paper scenario (twice: the step's SysTick counts must repeat), a 4x
+  # stronger PIP fault, and a 0.8 model mismatch.
+  set(_exact_ok "bit-equal to the host")
+  fingersmc_pil_add_qemu_test(pil_qemu_exact_default 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact --repeat 2)
+  fingersmc_pil_add_qemu_test(pil_qemu_exact_fault_mu 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact
+    --fault-mu 2e-3)
+  fingersmc_pil_add_qemu_test(pil_qemu_exact_model_scale 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact
+    --model-scale 0.8)
+  # Default flags (VFMA on the target): within the derived tolerances.
+  fingersmc_pil_add_qemu_test(pil_qemu_tolerance_default 0 "differences to the host" path
+    --qemu ${_pil_bin}/pil_firmware.elf --expect tolerance)
+
+  # Faults: each one line naming what happened and the sample, status 3.
+  fingersmc_pil_add_qemu_test(pil_fault_lost_byte 3 "wrong frame length.* at sample 100$" path
+    --qemu ${_pil_exact} --inject drop-byte --at 100)
+  fingersmc_pil_add_qemu_test(pil_fault_crc 3 "CRC mismatch.* at sample 150$" path
+    --qemu ${_pil_exact} --inject flip-bit --at 150)
+  fingersmc_pil_add_qemu_test(pil_fault_crc_to_firmware 3 "firmware rejected a frame of the host: CRC.* at sample 200$"
+    path --qemu ${_pil_exact} --inject flip-bit-to-firmware --at 200)
+  fingersmc_pil_add_qemu_test(pil_fault_duplicate 3 "sequence number jumped to 254, expected 255.* at sample 251$"
+    path --qemu ${_pil_exact} --inject duplicate --at 250)
+  fingersmc_pil_add_qemu_test(pil_fault_sequence_jump 3 "sequence number jumped.* at sample 300$" path
+    --qemu ${_pil_exact} --inject seq-jump --at 300)
+  fingersmc_pil_add_qemu_test(pil_fault_skipped_answer 3 "did not answer within 500 ms.* at sample 350$" path
+    --qemu ${_pil_exact} --inject skip --at 350 --timeout-ms 500)
+  fingersmc_pil_add_qemu_test(pil_fault_late_answer 3 "did not answer within 500 ms.* at sample 400$" path
+    --qemu ${_pil_exact} --inject delay --at 400 --delay-ms 1500 --timeout-ms 500)
+  fingersmc_pil_add_qemu_test(pil_fault_firmware_reset 3 "the firmware reset.* at sample 100$" path
+    --qemu ${_pil_bin}/pil_firmware_reset_test.elf)
+  fingersmc_pil_add_qemu_test(pil_fault_qemu_missing 3 "qemu-system-arm not found on PATH.* during set-up$" nopath
+    --qemu ${_pil_exact})
+  # Not an image QEMU can run (the reference CSV): QEMU ends at once.
+  fingersmc_pil_add_qemu_test(pil_fault_qemu_exits_at_start 3 "QEMU \\(index_finger_closing.csv\\) (exited|was killed).* during set-up$"
+    path --qemu ${_pil_csv})
+  fingersmc_pil_add_qemu_test(pil_fault_qemu_exits_mid_run 3 "QEMU \\(pil_firmware_exact.elf\\) was killed by signal 9 .* at sample 50$"
+    path --qemu ${_pil_exact} --kill-qemu-at 50)
+
+  # The serial-port path (SerialTarget, termios raw mode) against QEMU's UART0 on a pseudo-terminal.
+  add_test(NAME pil_serial_pty
+    COMMAND bash ${FINGERSMC_PIL_DIR}/pil_serial.sh ${_pil_exact} ${_pil_loop} --csv ${_pil_csv} --expect exact)
+  set_tests_properties(pil_serial_pty PROPERTIES LABELS "embedded;pil" SKIP_RETURN_CODE 77 TIMEOUT 150
+    FIXTURES_REQUIRED fingersmc_pil_images PASS_REGULAR_EXPRESSION "bit-equal to the host")
+endif()

@@ -36,8 +36,8 @@ void send(std::uint8_t type, const std::uint8_t* payload, std::size_t n) {
   board_uart_write(tx, m);
 }
 
-void sendError(std::uint8_t code, std::uint8_t rejected_type, std::uint16_t rejected_seq, std::uint32_t detail,
-               const char* text) {
+void sendError(std::uint8_t code, std::uint8_t rejected_type, std::uint16_t rejected_seq,
+               std::uint32_t detail, const char* text) {
   fingersmc_pil_error e{};
   e.code = code;
   e.rejected_type = rejected_type;
@@ -81,7 +81,8 @@ void sendHandshake(std::uint8_t cause) {
 // cannot move out of the timed interval.
 __attribute__((noinline)) void timedStep(const fingersmc::JointState<float>& x,
                                          const fingersmc::ReferenceSample<float>& r,
-                                         fingersmc::JointVector<float>& u, fingersmc::TendonForces<float>& f) {
+                                         fingersmc::JointVector<float>& u,
+                                         fingersmc::TendonForces<float>& f) {
   u = controller.step(x, r, f);
 }
 
@@ -111,6 +112,10 @@ void onState(const fingersmc_pil_frame& frame) {
   }
   fingersmc::JointVector<float> u;
   fingersmc::TendonForces<float> f;
+  // Restarting the counter just before the step fixes its phase to the
+  // step's first instruction: under -icount the count is then the same in
+  // every run, whatever the wall-clock time the core slept in WFI before.
+  board_systick_free_running();
   const std::uint32_t t0 = board_systick_now();
   timedStep(x, r, u, f);
   const std::uint32_t t1 = board_systick_now();
@@ -147,8 +152,8 @@ void onOptions(const fingersmc_pil_frame& frame) {
   }
   const fingersmc::ValidationReport report = Controller::validate(o);
   if (!report.ok()) {
-    sendError(FINGERSMC_PIL_ERROR_INVALID_OPTIONS, frame.type, frame.seq, static_cast<std::uint32_t>(report.total()),
-              report[0].field);
+    sendError(FINGERSMC_PIL_ERROR_INVALID_OPTIONS, frame.type, frame.seq,
+              static_cast<std::uint32_t>(report.total()), report[0].field);
     return;
   }
   controller = Controller(o);
@@ -219,7 +224,6 @@ void onFrame(std::size_t n) {
 
 int main() {
   board_uart_init();
-  board_systick_free_running();
   sendHandshake(FINGERSMC_PIL_CAUSE_BOOT);
   std::size_t n = 0;
   bool overflow = false;

@@ -14,7 +14,8 @@ namespace fingersmc::pil::detail {
 
 std::string errnoText() { return std::strerror(errno); }
 
-long readSome(int fd, std::uint8_t* data, std::size_t capacity, Clock::time_point deadline, const std::string& what) {
+long readSome(int fd, std::uint8_t* data, std::size_t capacity, Clock::time_point deadline,
+              const std::string& what) {
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     pollfd p{fd, POLLIN, 0};
@@ -37,7 +38,8 @@ long readSome(int fd, std::uint8_t* data, std::size_t capacity, Clock::time_poin
 bool writeAll(int fd, bool is_socket, const std::uint8_t* data, std::size_t n, const std::string& what) {
   std::size_t done = 0;
   while (done < n) {
-    const ssize_t w = is_socket ? ::send(fd, data + done, n - done, MSG_NOSIGNAL) : ::write(fd, data + done, n - done);
+    const ssize_t w =
+        is_socket ? ::send(fd, data + done, n - done, MSG_NOSIGNAL) : ::write(fd, data + done, n - done);
     if (w >= 0) {
       done += static_cast<std::size_t>(w);
       continue;

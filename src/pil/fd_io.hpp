@@ -17,7 +17,8 @@ inline constexpr long kClosed = -1;
 /// Waits until `fd` is readable or `deadline`; returns the bytes read
 /// (> 0), 0 at the deadline, kClosed at end of stream. Other failures
 /// throw PilError(io) naming `what`.
-long readSome(int fd, std::uint8_t* data, std::size_t capacity, Clock::time_point deadline, const std::string& what);
+long readSome(int fd, std::uint8_t* data, std::size_t capacity, Clock::time_point deadline,
+              const std::string& what);
 
 /// Writes all bytes (send() without SIGPIPE for a socket). False when the
 /// other end is gone; other failures throw PilError(io) naming `what`.

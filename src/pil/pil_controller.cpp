@@ -88,8 +88,9 @@ bool PilController::tryReceive(Clock::time_point deadline, long sample, Frame& o
       const fingersmc_pil_frame_result r =
           fingersmc_pil_frame_decode(encoded.data(), encoded.size(), scratch, sizeof scratch, &f);
       if (r != FINGERSMC_PIL_FRAME_OK) {
-        throw PilError(faultOf(r), sample,
-                       std::string("a frame from the firmware failed to decode: ") + fingersmc_pil_frame_result_name(r));
+        throw PilError(
+            faultOf(r), sample,
+            std::string("a frame from the firmware failed to decode: ") + fingersmc_pil_frame_result_name(r));
       }
       out.type = f.type;
       out.seq = f.seq;
@@ -98,7 +99,8 @@ bool PilController::tryReceive(Clock::time_point deadline, long sample, Frame& o
     }
     if (pending_.size() > FINGERSMC_PIL_MAX_FRAME_BYTES) {
       pending_.clear();
-      throw PilError(PilFault::framing, sample, "the firmware sent a frame longer than any message (no delimiter)");
+      throw PilError(PilFault::framing, sample,
+                     "the firmware sent a frame longer than any message (no delimiter)");
     }
     std::uint8_t buf[256];
     std::size_t n = 0;
@@ -113,7 +115,8 @@ bool PilController::tryReceive(Clock::time_point deadline, long sample, Frame& o
   }
 }
 
-PilController::Frame PilController::expect(std::uint8_t expected, long sample, std::chrono::milliseconds timeout) {
+PilController::Frame PilController::expect(std::uint8_t expected, long sample,
+                                           std::chrono::milliseconds timeout) {
   const Clock::time_point deadline = Clock::now() + timeout;
   for (;;) {
     Frame f;
@@ -140,10 +143,13 @@ PilController::Frame PilController::expect(std::uint8_t expected, long sample, s
     if (f.type == FINGERSMC_PIL_ERROR) {
       fingersmc_pil_error e;
       fingersmc_pil_decode_error(f.payload.data(), &e);
-      throw PilError(PilFault::firmware_error, sample,
-                     std::string("the firmware rejected the host's ") + typeName(e.rejected_type) + " frame: " +
-                         e.text + " (error code " + std::to_string(e.code) + ", detail " + std::to_string(e.detail) +
-                         ")");
+      throw PilError(
+          PilFault::firmware_error, sample,
+          std::string("the firmware rejected ") +
+              (e.rejected_type != 0u ? std::string("the host's ") + typeName(e.rejected_type) + " frame"
+                                     : std::string("a frame of the host")) +
+              ": " + e.text + " (error code " + std::to_string(e.code) + ", detail " +
+              std::to_string(e.detail) + ")");
     }
     if (f.type != expected) {
       throw PilError(PilFault::protocol, sample,
@@ -164,8 +170,8 @@ PilIdentity PilController::handshake(const SmcOptions& options) {
   while (!answered) {
     if (Clock::now() >= give_up) {
       throw PilError(PilFault::timeout, kNoSample,
-                     "the firmware did not answer the hello within " + std::to_string(handshake_timeout_.count()) +
-                         " ms (" + target_.describe() + ")");
+                     "the firmware did not answer the hello within " +
+                         std::to_string(handshake_timeout_.count()) + " ms (" + target_.describe() + ")");
     }
     fingersmc_pil_hello hello{FINGERSMC_PIL_VERSION};
     std::uint8_t p[FINGERSMC_PIL_HELLO_BYTES];
@@ -194,8 +200,8 @@ PilIdentity PilController::handshake(const SmcOptions& options) {
   fingersmc_pil_decode_handshake(f.payload.data(), &h);
   if (h.version != FINGERSMC_PIL_VERSION) {
     throw PilError(PilFault::protocol, kNoSample,
-                   "the firmware speaks protocol version " + std::to_string(h.version) + ", this host version " +
-                       std::to_string(FINGERSMC_PIL_VERSION));
+                   "the firmware speaks protocol version " + std::to_string(h.version) +
+                       ", this host version " + std::to_string(FINGERSMC_PIL_VERSION));
   }
   if (h.scalar != FINGERSMC_PIL_SCALAR_FLOAT32) {
     throw PilError(PilFault::protocol, kNoSample,
@@ -215,8 +221,8 @@ PilIdentity PilController::handshake(const SmcOptions& options) {
   const std::uint32_t host_digest = fingersmc_pil_options_digest(&w);
   if (a.digest != host_digest) {
     throw PilError(PilFault::protocol, kNoSample,
-                   "the firmware runs other options than the host sent (digest " + hex32(a.digest) + ", host " +
-                       hex32(host_digest) + ")");
+                   "the firmware runs other options than the host sent (digest " + hex32(a.digest) +
+                       ", host " + hex32(host_digest) + ")");
   }
   PilIdentity id;
   id.version = h.version;
@@ -236,7 +242,8 @@ void PilController::reset(const JointVector<float>& theta0_rad) {
   (void)expect(FINGERSMC_PIL_RESET_ACK, 0, sample_timeout_);
 }
 
-PilCommand PilController::step(long k, const JointState<float>& measured, const ReferenceSample<float>& reference) {
+PilCommand PilController::step(long k, const JointState<float>& measured,
+                               const ReferenceSample<float>& reference) {
   fingersmc_pil_state s;
   s.k = static_cast<std::uint32_t>(k);
   copyOut(measured.theta, s.theta_rad);

@@ -33,7 +33,8 @@ const char* toString(PilFault f) noexcept {
 
 namespace {
 std::string compose(long sample, const std::string& detail) {
-  return "pil: " + detail + (sample >= 0 ? " at sample " + std::to_string(sample) : std::string(" during set-up"));
+  return "pil: " + detail +
+         (sample >= 0 ? " at sample " + std::to_string(sample) : std::string(" during set-up"));
 }
 }  // namespace
 

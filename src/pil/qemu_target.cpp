@@ -57,8 +57,9 @@ QemuTarget::QemuTarget(const QemuOptions& options) : options_(options) {
     throw PilError(PilFault::io, kNoSample, "firmware image " + options.image + " cannot be read");
   const std::string program = findProgram(options.executable);
   if (program.empty()) {
-    throw PilError(PilFault::qemu_missing, kNoSample,
-                   options.executable + " not found on PATH (scripts/install-deps.sh --embedded installs it)");
+    throw PilError(
+        PilFault::qemu_missing, kNoSample,
+        options.executable + " not found on PATH (scripts/install-deps.sh --embedded installs it)");
   }
   std::string parent = options.temp_parent;
   if (parent.empty()) {
@@ -67,13 +68,15 @@ QemuTarget::QemuTarget(const QemuOptions& options) : options_(options) {
   }
   std::string tmpl = parent + "/fingersmc-pil-XXXXXX";
   if (::mkdtemp(tmpl.data()) == nullptr)
-    throw PilError(PilFault::io, kNoSample, "cannot create a private directory in " + parent + ": " + detail::errnoText());
+    throw PilError(PilFault::io, kNoSample,
+                   "cannot create a private directory in " + parent + ": " + detail::errnoText());
   dir_ = tmpl;
   socket_path_ = dir_ + "/uart0.sock";
   log_path_ = dir_ + "/qemu.log";
   try {
     if (socket_path_.size() >= sizeof(sockaddr_un{}.sun_path))
-      throw PilError(PilFault::io, kNoSample, "socket path " + socket_path_ + " is too long for a Unix socket");
+      throw PilError(PilFault::io, kNoSample,
+                     "socket path " + socket_path_ + " is too long for a Unix socket");
     spawn(program);
     connectSocket();
   } catch (...) {
@@ -85,10 +88,22 @@ QemuTarget::QemuTarget(const QemuOptions& options) : options_(options) {
 QemuTarget::~QemuTarget() { stop(); }
 
 void QemuTarget::spawn(const std::string& program) {
-  const std::vector<std::string> args = {program, "-M", options_.machine, "-nographic", "-monitor", "none",
-                                         "-icount", "shift=0", "-semihosting-config", "enable=on,target=native",
-                                         "-chardev", "socket,id=u0,path=" + socket_path_ + ",server=on,wait=on",
-                                         "-serial", "chardev:u0", "-kernel", options_.image};
+  const std::vector<std::string> args = {program,
+                                         "-M",
+                                         options_.machine,
+                                         "-nographic",
+                                         "-monitor",
+                                         "none",
+                                         "-icount",
+                                         "shift=0",
+                                         "-semihosting-config",
+                                         "enable=on,target=native",
+                                         "-chardev",
+                                         "socket,id=u0,path=" + socket_path_ + ",server=on,wait=on",
+                                         "-serial",
+                                         "chardev:u0",
+                                         "-kernel",
+                                         options_.image};
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -145,7 +160,8 @@ void QemuTarget::connectSocket() {
       throwExited("before opening its UART socket");
     }
     const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    if (fd < 0) throw PilError(PilFault::io, kNoSample, "cannot create a Unix socket: " + detail::errnoText());
+    if (fd < 0)
+      throw PilError(PilFault::io, kNoSample, "cannot create a Unix socket: " + detail::errnoText());
     if (::connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0) {
       fd_ = fd;
       return;
@@ -156,8 +172,8 @@ void QemuTarget::connectSocket() {
       throw PilError(PilFault::io, kNoSample, "cannot connect to " + socket_path_ + ": " + std::strerror(e));
     if (Clock::now() > deadline) {
       throw PilError(PilFault::timeout, kNoSample,
-                     "QEMU did not open its UART socket within " + std::to_string(options_.start_timeout.count()) +
-                         " ms");
+                     "QEMU did not open its UART socket within " +
+                         std::to_string(options_.start_timeout.count()) + " ms");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -186,12 +202,14 @@ void QemuTarget::throwExited(const char* what) {
   }
   std::string last;
   std::stringstream lines(log());
+  // QEMU's own note that it waits for the socket's client says nothing about the failure.
   for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) last = line;
+    if (!line.empty() && line.find("QEMU waiting for connection") == std::string::npos) last = line;
   const std::string who = "QEMU (" + baseName(options_.image) + ") ";
   const std::string how = exit_status_ >= 0 ? describeStatus(exit_status_) : "closed its UART socket";
-  throw PilError(PilFault::target_exited, kNoSample,
-                 who + how + " " + what + (last.empty() ? std::string() : " (its last output: '" + last + "')"));
+  throw PilError(
+      PilFault::target_exited, kNoSample,
+      who + how + " " + what + (last.empty() ? std::string() : " (its last output: '" + last + "')"));
 }
 
 void QemuTarget::write(const std::uint8_t* data, std::size_t n) {
@@ -204,7 +222,9 @@ std::size_t QemuTarget::read(std::uint8_t* data, std::size_t capacity, Clock::ti
   return static_cast<std::size_t>(n);
 }
 
-std::string QemuTarget::describe() const { return "QEMU " + options_.machine + " running " + baseName(options_.image); }
+std::string QemuTarget::describe() const {
+  return "QEMU " + options_.machine + " running " + baseName(options_.image);
+}
 
 void QemuTarget::stop() noexcept {
   if (fd_ >= 0) {

@@ -54,7 +54,8 @@ speed_t speedOf(long baud) {
 SerialTarget::SerialTarget(const std::string& path, long baud) : path_(path), baud_(baud) {
   const speed_t speed = speedOf(baud);
   fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (fd_ < 0) throw PilError(PilFault::io, kNoSample, "cannot open serial port " + path + ": " + detail::errnoText());
+  if (fd_ < 0)
+    throw PilError(PilFault::io, kNoSample, "cannot open serial port " + path + ": " + detail::errnoText());
   termios t{};
   if (::tcgetattr(fd_, &t) != 0) {
     const std::string why = detail::errnoText();
@@ -85,7 +86,8 @@ SerialTarget::~SerialTarget() {
 
 void SerialTarget::write(const std::uint8_t* data, std::size_t n) {
   if (!detail::writeAll(fd_, false, data, n, path_))
-    throw PilError(PilFault::target_exited, kNoSample, "serial port " + path_ + " hung up while the host was sending");
+    throw PilError(PilFault::target_exited, kNoSample,
+                   "serial port " + path_ + " hung up while the host was sending");
 }
 
 std::size_t SerialTarget::read(std::uint8_t* data, std::size_t capacity, Clock::time_point deadline) {
@@ -97,6 +99,8 @@ std::size_t SerialTarget::read(std::uint8_t* data, std::size_t capacity, Clock::
   return static_cast<std::size_t>(n);
 }
 
-std::string SerialTarget::describe() const { return "serial port " + path_ + " at " + std::to_string(baud_) + " Bd"; }
+std::string SerialTarget::describe() const {
+  return "serial port " + path_ + " at " + std::to_string(baud_) + " Bd";
+}
 
 }  // namespace fingersmc::pil

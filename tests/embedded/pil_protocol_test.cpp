@@ -25,12 +25,11 @@ std::uint32_t bitsOf(float f) {
   return b;
 }
 
-std::uint32_t u32At(const std::uint8_t* p, std::size_t at) {
-  return fingersmc_pil_get_u32(p, &at);
-}
+std::uint32_t u32At(const std::uint8_t* p, std::size_t at) { return fingersmc_pil_get_u32(p, &at); }
 
 // An encoded frame without its delimiter, ready for fingersmc_pil_frame_decode.
-std::vector<std::uint8_t> frameOf(std::uint8_t type, std::uint16_t seq, const std::uint8_t* payload, std::size_t n) {
+std::vector<std::uint8_t> frameOf(std::uint8_t type, std::uint16_t seq, const std::uint8_t* payload,
+                                  std::size_t n) {
   std::vector<std::uint8_t> f(FINGERSMC_PIL_MAX_FRAME_BYTES);
   const std::size_t m = fingersmc_pil_frame_encode(type, seq, payload, n, f.data(), f.size());
   REQUIRE(m > 1u);
@@ -177,7 +176,7 @@ TEST_CASE("PIL messages keep the documented layout", "[pil]") {
   std::uint8_t p[FINGERSMC_PIL_COMMAND_BYTES];
   fingersmc_pil_encode_command(&c, p);
   CHECK(u32At(p, 0) == 7u);
-  CHECK(u32At(p, 4) == bitsOf(1.25f));       // u[0]
+  CHECK(u32At(p, 4) == bitsOf(1.25f));           // u[0]
   CHECK(u32At(p, 4 + 14 * 4) == bitsOf(-3.5f));  // u_eq_hat[2], the 15th real
   CHECK(p[64] == 2u);
   CHECK(p[65] == 1u);
@@ -189,8 +188,12 @@ TEST_CASE("PIL messages keep the documented layout", "[pil]") {
   CHECK(back.step_ticks == 1234u);
   CHECK(back.u_eq_hat_Nm[2] == -3.5f);
 
-  fingersmc_pil_handshake h{FINGERSMC_PIL_VERSION, FINGERSMC_PIL_SCALAR_FLOAT32, FINGERSMC_PIL_CAUSE_HELLO,
-                            0xdeadbeefu, 2u, 0x11223344u};
+  fingersmc_pil_handshake h{FINGERSMC_PIL_VERSION,
+                            FINGERSMC_PIL_SCALAR_FLOAT32,
+                            FINGERSMC_PIL_CAUSE_HELLO,
+                            0xdeadbeefu,
+                            2u,
+                            0x11223344u};
   std::uint8_t q[FINGERSMC_PIL_HANDSHAKE_BYTES];
   fingersmc_pil_encode_handshake(&h, q);
   CHECK(q[0] == FINGERSMC_PIL_VERSION);
@@ -226,13 +229,13 @@ TEST_CASE("PIL SMC options: documented order, round trip and digest", "[pil]") {
   CHECK(p[0] == FINGERSMC_PIL_CONTROLLER_SMC);
   CHECK(p[1] == 1u);
   CHECK(p[2] == 1u);
-  CHECK(u32At(p, 4) == bitsOf(0.002f));                   // real 0: dt_s
-  CHECK(u32At(p, 8) == bitsOf(0.0123f));                  // real 1: mass_kg[0]
-  CHECK(u32At(p, 4 + 4 * 38) == bitsOf(5.0f));            // real 38: max_extensor_N[2]
-  CHECK(u32At(p, 4 + 4 * 40) == bitsOf(42.0f));           // real 40: gains[1] = lambda[1]
-  CHECK(u32At(p, 4 + 4 * 44) == bitsOf(777.0f));          // real 44: gains[5] = gamma[2]
-  CHECK(u32At(p, 4 + 4 * 45) == bitsOf(0.003f));          // real 45: gains[6] = filter_tau_s
-  CHECK(u32At(p, 4 + 4 * 54) == 0u);                      // last gain slot unused
+  CHECK(u32At(p, 4) == bitsOf(0.002f));           // real 0: dt_s
+  CHECK(u32At(p, 8) == bitsOf(0.0123f));          // real 1: mass_kg[0]
+  CHECK(u32At(p, 4 + 4 * 38) == bitsOf(5.0f));    // real 38: max_extensor_N[2]
+  CHECK(u32At(p, 4 + 4 * 40) == bitsOf(42.0f));   // real 40: gains[1] = lambda[1]
+  CHECK(u32At(p, 4 + 4 * 44) == bitsOf(777.0f));  // real 44: gains[5] = gamma[2]
+  CHECK(u32At(p, 4 + 4 * 45) == bitsOf(0.003f));  // real 45: gains[6] = filter_tau_s
+  CHECK(u32At(p, 4 + 4 * 54) == 0u);              // last gain slot unused
   CHECK(fingersmc::pil::smcOptionsDigest(o) == fingersmc_pil_crc32(p, sizeof p));
 
   fingersmc_pil_options wb;

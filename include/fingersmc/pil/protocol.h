@@ -50,7 +50,8 @@ enum {
 #define FINGERSMC_PIL_HEADER_BYTES 3u
 #define FINGERSMC_PIL_CRC_BYTES 4u
 /** Largest frame before COBS (the options frame). */
-#define FINGERSMC_PIL_MAX_RAW_BYTES (FINGERSMC_PIL_HEADER_BYTES + FINGERSMC_PIL_OPTIONS_BYTES + FINGERSMC_PIL_CRC_BYTES)
+#define FINGERSMC_PIL_MAX_RAW_BYTES \
+  (FINGERSMC_PIL_HEADER_BYTES + FINGERSMC_PIL_OPTIONS_BYTES + FINGERSMC_PIL_CRC_BYTES)
 /** Largest frame on the line: COBS-encoded, with its delimiter. */
 #define FINGERSMC_PIL_MAX_FRAME_BYTES (FINGERSMC_PIL_COBS_MAX_ENCODED(FINGERSMC_PIL_MAX_RAW_BYTES) + 1u)
 
@@ -83,9 +84,9 @@ static inline long fingersmc_pil_payload_bytes(uint8_t type) {
 /** Outcome of decoding one frame. */
 typedef enum {
   FINGERSMC_PIL_FRAME_OK = 0,
-  FINGERSMC_PIL_FRAME_BAD_COBS = 1,     /**< the stuffing is malformed (a corrupted code byte) */
-  FINGERSMC_PIL_FRAME_BAD_LENGTH = 2,   /**< decodes to the wrong length for its type: a byte lost or gained */
-  FINGERSMC_PIL_FRAME_BAD_CRC = 3,      /**< the CRC does not match: corrupted bits */
+  FINGERSMC_PIL_FRAME_BAD_COBS = 1,   /**< the stuffing is malformed (a corrupted code byte) */
+  FINGERSMC_PIL_FRAME_BAD_LENGTH = 2, /**< decodes to the wrong length for its type: a byte lost or gained */
+  FINGERSMC_PIL_FRAME_BAD_CRC = 3,    /**< the CRC does not match: corrupted bits */
   FINGERSMC_PIL_FRAME_UNKNOWN_TYPE = 4, /**< intact, but of a type this side does not know */
   FINGERSMC_PIL_FRAME_TOO_LONG = 5      /**< longer than any frame (no delimiter seen in time) */
 } fingersmc_pil_frame_result;
@@ -141,8 +142,9 @@ static inline size_t fingersmc_pil_frame_encode(uint8_t type, uint16_t seq, cons
  * (at least FINGERSMC_PIL_MAX_RAW_BYTES). The length is checked before the
  * CRC, so a lost byte reports BAD_LENGTH and a flipped bit BAD_CRC; an
  * unknown type is reported only for a frame whose CRC holds. */
-static inline fingersmc_pil_frame_result fingersmc_pil_frame_decode(const uint8_t* in, size_t n, uint8_t* scratch,
-                                                                    size_t capacity, fingersmc_pil_frame* frame) {
+static inline fingersmc_pil_frame_result fingersmc_pil_frame_decode(const uint8_t* in, size_t n,
+                                                                    uint8_t* scratch, size_t capacity,
+                                                                    fingersmc_pil_frame* frame) {
   size_t at = 0, m, body;
   long expected;
   uint32_t crc;
@@ -152,7 +154,8 @@ static inline fingersmc_pil_frame_result fingersmc_pil_frame_decode(const uint8_
   if (m < FINGERSMC_PIL_HEADER_BYTES + FINGERSMC_PIL_CRC_BYTES) return FINGERSMC_PIL_FRAME_BAD_LENGTH;
   body = m - FINGERSMC_PIL_CRC_BYTES;
   expected = fingersmc_pil_payload_bytes(scratch[0]);
-  if (expected >= 0 && (size_t)expected + FINGERSMC_PIL_HEADER_BYTES != body) return FINGERSMC_PIL_FRAME_BAD_LENGTH;
+  if (expected >= 0 && (size_t)expected + FINGERSMC_PIL_HEADER_BYTES != body)
+    return FINGERSMC_PIL_FRAME_BAD_LENGTH;
   at = body;
   crc = fingersmc_pil_get_u32(scratch, &at);
   if (crc != fingersmc_pil_crc32(scratch, body)) return FINGERSMC_PIL_FRAME_BAD_CRC;

@@ -59,7 +59,8 @@ inline fingersmc_pil_options smcOptionsToWire(const SmcOptions& o) noexcept {
 /// message is for another controller or names an unknown discretization
 /// or filter start; the values themselves are checked by validate().
 inline bool smcOptionsFromWire(const fingersmc_pil_options& w, SmcOptions& o) noexcept {
-  if (w.controller != FINGERSMC_PIL_CONTROLLER_SMC || w.discretization > 1u || w.filter_start > 1u) return false;
+  if (w.controller != FINGERSMC_PIL_CONTROLLER_SMC || w.discretization > 1u || w.filter_start > 1u)
+    return false;
   SmcOptions r;
   r.discretization = static_cast<FilterDiscretization>(w.discretization);
   r.filter_start = static_cast<FilterStart>(w.filter_start);

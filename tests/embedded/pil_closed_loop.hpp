@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The closed loop of the processor-in-the-loop driver: exactly the sampled
+// loop of src/sim/scenario.cpp's runScenario (measure, reference at
+// t_k = k dt, controller step, plant advance), with the controller behind
+// a hook, so that the firmware and a host controller run the same loop.
+// Kept thin on purpose: runScenario with an external-controller hook
+// replaces it once that exists.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "fingersmc/sim/scenario.hpp"
+
+namespace fingersmc::pil::test {
+
+/// What a controller returns for one sample.
+struct StepOutput {
+  JointVector<double> u = JointVector<double>::Zero();
+  TendonForces<double> forces{};
+  JointVector<double> sigma = JointVector<double>::Zero();
+  JointVector<double> u_eq_hat = JointVector<double>::Zero();
+  std::uint32_t step_ticks = 0;  ///< firmware only: the step's SysTick count
+};
+
+/// Sample k's controller: `seen` is the measurement, `ref` the reference
+/// at t_k; it resets itself at k == 0 with seen.theta (as runScenario).
+using ControllerHook =
+    std::function<StepOutput(long k, const JointState<double>& seen, const ReferenceSample<double>& ref)>;
+
+struct LoopRow {
+  JointState<double> x;  ///< true plant state at t_k
+  StepOutput out;
+};
+
+/// Runs the scenario's loop (validated options) with `controller`.
+std::vector<LoopRow> runClosedLoop(const sim::ScenarioOptions& o, const ControllerHook& controller);
+
+/// The SMC options runScenario gives its controller (the scenario's dt,
+/// allocation and controller model), in float for a float controller.
+SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOptions& o);
+
+}  // namespace fingersmc::pil::test

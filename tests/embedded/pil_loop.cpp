@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Closed-loop processor-in-the-loop driver (until finger_sim has --pil):
+// the paper scenario with the simulated finger on the host and the SMC
+// running as firmware (QEMU or a serial port), then the same loop with the
+// host's own SlidingModeController<float>, compared.
+//
+//   pil_loop --csv REF.csv (--qemu IMAGE.elf | --serial TTY [--baud N])
+//            [--fault-mu MU] [--model-scale K] [--expect exact|tolerance]
+//            [--timeout-ms MS] [--repeat N]
+//            [--inject FAULT --at K [--delay-ms MS]] [--kill-qemu-at K]
+//
+// --expect exact: every u, force, sigma and u_eq_hat of every sample and the
+// whole trajectory must equal the host's bit for bit (both built with
+// -ffp-contract=off); tolerance: within the bounds of docs/embedded.md.
+// --repeat N: N firmware runs whose SysTick counts must all be equal.
+// --inject / --kill-qemu-at: the fault tests (pil_fault_target.hpp).
+// Exit status: 0 ok, 1 comparison failed, 2 bad usage, 3 link fault (one
+// line on stderr naming it and the sample).
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "fingersmc/io/reference_csv.hpp"
+#include "fingersmc/io/reference_fit.hpp"
+#include "fingersmc/pil/link.hpp"
+#include "pil_closed_loop.hpp"
+#include "pil_compare.hpp"
+#include "pil_fault_target.hpp"
+
+namespace {
+
+using namespace fingersmc;
+using pil::test::checkTicks;
+using pil::test::compare;
+using pil::test::LoopRow;
+using pil::test::StepOutput;
+
+struct Args {
+  std::string csv, image, serial;
+  long baud = 115200;
+  double fault_mu = -1, model_scale = 1;
+  std::string expect = "none";
+  long timeout_ms = 2000, repeat = 1, inject_at = -1, kill_at = -1, delay_ms = 0;
+  std::optional<pil::test::InjectedFault> inject;
+};
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+double number(const std::string& flag, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v))
+    throw UsageError(flag + ": '" + text + "' is not a number");
+  return v;
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    if (i + 1 >= argc) throw UsageError(f + ": needs a value (or is unknown)");
+    const char* v = argv[++i];
+    if (f == "--csv")
+      a.csv = v;
+    else if (f == "--qemu")
+      a.image = v;
+    else if (f == "--serial")
+      a.serial = v;
+    else if (f == "--baud")
+      a.baud = static_cast<long>(number(f, v));
+    else if (f == "--fault-mu")
+      a.fault_mu = number(f, v);
+    else if (f == "--model-scale")
+      a.model_scale = number(f, v);
+    else if (f == "--expect")
+      a.expect = v;
+    else if (f == "--timeout-ms")
+      a.timeout_ms = static_cast<long>(number(f, v));
+    else if (f == "--repeat")
+      a.repeat = static_cast<long>(number(f, v));
+    else if (f == "--at")
+      a.inject_at = static_cast<long>(number(f, v));
+    else if (f == "--kill-qemu-at")
+      a.kill_at = static_cast<long>(number(f, v));
+    else if (f == "--delay-ms")
+      a.delay_ms = static_cast<long>(number(f, v));
+    else if (f == "--inject") {
+      pil::test::InjectedFault fault;
+      if (!pil::test::parseInjectedFault(v, fault))
+        throw UsageError(std::string("--inject: unknown fault '") + v + "'");
+      a.inject = fault;
+    } else {
+      throw UsageError("unknown option " + f);
+    }
+  }
+  if (a.csv.empty()) throw UsageError("--csv is required");
+  if (a.image.empty() == a.serial.empty())
+    throw UsageError("give exactly one of --qemu IMAGE and --serial TTY");
+  if (a.expect != "none" && a.expect != "exact" && a.expect != "tolerance")
+    throw UsageError("--expect: '" + a.expect + "' is not exact, tolerance or none");
+  if (a.inject && a.inject_at < 0) throw UsageError("--inject needs --at SAMPLE");
+  if (a.repeat < 1 || a.timeout_ms < 1) throw UsageError("--repeat and --timeout-ms must be at least 1");
+  return a;
+}
+
+StepOutput fromCommand(const pil::PilCommand& c) {
+  StepOutput s;
+  s.u = c.u_Nm.cast<double>();
+  s.forces.flexor = c.forces.flexor.cast<double>();
+  s.forces.extensor = c.forces.extensor.cast<double>();
+  s.sigma = c.sigma_rad_s.cast<double>();
+  s.u_eq_hat = c.u_eq_hat_Nm.cast<double>();
+  s.step_ticks = c.step_ticks;
+  return s;
+}
+
+JointState<float> toFloat(const JointState<double>& x) {
+  JointState<float> y;
+  y.theta = x.theta.cast<float>();
+  y.omega = x.omega.cast<float>();
+  return y;
+}
+ReferenceSample<float> toFloat(const ReferenceSample<double>& r) {
+  ReferenceSample<float> y;
+  y.theta = r.theta.cast<float>();
+  y.omega = r.omega.cast<float>();
+  y.alpha = r.alpha.cast<float>();
+  return y;
+}
+
+/// One run with the controller on the target; the wall time of the loop
+/// (handshake excluded) goes to `loop_s`.
+std::vector<LoopRow> runFirmware(const Args& a, const sim::ScenarioOptions& o, double& loop_s,
+                                 std::uint32_t& build) {
+  std::unique_ptr<pil::Target> target;
+  pil::QemuTarget* qemu = nullptr;
+  if (!a.image.empty()) {
+    pil::QemuOptions q;
+    q.image = a.image;
+    auto t = std::make_unique<pil::QemuTarget>(q);
+    qemu = t.get();
+    target = std::move(t);
+  } else {
+    target = std::make_unique<pil::SerialTarget>(a.serial, a.baud);
+  }
+  std::unique_ptr<pil::test::FaultInjectingTarget> relay;
+  pil::Target* link = target.get();
+  if (a.inject) {
+    relay = std::make_unique<pil::test::FaultInjectingTarget>(*target, *a.inject, a.inject_at,
+                                                              std::chrono::milliseconds(a.delay_ms));
+    link = relay.get();
+  }
+  pil::PilController controller(*link, std::chrono::milliseconds(a.timeout_ms));
+  build = controller.handshake(pil::test::effectiveSmcOptions(o)).build_id;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<LoopRow> rows = pil::test::runClosedLoop(
+      o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref) {
+        if (k == a.kill_at && qemu != nullptr) ::kill(qemu->pid(), SIGKILL);  // QEMU ends mid-run
+        if (k == 0) controller.reset(seen.theta.cast<float>());
+        return fromCommand(controller.step(k, toFloat(seen), toFloat(ref)));
+      });
+  loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return rows;
+}
+
+std::vector<LoopRow> runHost(const sim::ScenarioOptions& o) {
+  SlidingModeController<float> c(pil::test::effectiveSmcOptions(o));
+  return pil::test::runClosedLoop(
+      o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref) {
+        const JointState<float> x = toFloat(seen);
+        if (k == 0) c.reset(x.theta);
+        TendonForces<float> f;
+        StepOutput s;
+        s.u = c.step(x, toFloat(ref), f).cast<double>();
+        s.forces.flexor = f.flexor.cast<double>();
+        s.forces.extensor = f.extensor.cast<double>();
+        s.sigma = c.sigma().cast<double>();
+        s.u_eq_hat = c.uEqHat().cast<double>();
+        return s;
+      });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  try {
+    a = parse(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "pil_loop: %s\n", e.what());
+    return 2;
+  }
+  try {
+    const io::ReferenceFit fit = io::fitReference(io::readReferenceCsv(a.csv));
+    sim::ScenarioOptions o = sim::defaultScenario(fit.polynomial);
+    if (a.fault_mu >= 0) o.plant.fault.mu_Nm = a.fault_mu;
+    o.model_scale = a.model_scale;
+
+    std::vector<std::vector<LoopRow>> runs;
+    double loop_s = 0;
+    std::uint32_t build = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (long r = 0; r < a.repeat; ++r) runs.push_back(runFirmware(a, o, loop_s, build));
+    const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::size_t n = runs[0].size();
+    std::printf(
+        "pil_loop: build id 0x%08x, %zu samples, %ld run(s): %.2f s wall in all, last loop %.2f s (%.0f "
+        "samples/s)\n",
+        static_cast<unsigned>(build), n, a.repeat, total_s, loop_s, static_cast<double>(n) / loop_s);
+    if (!checkTicks(runs)) return 1;
+    if (a.expect == "none") return 0;
+    return compare(runs[0], runHost(o), a.expect == "exact") ? 0 : 1;
+  } catch (const pil::PilError& e) {
+    std::fprintf(stderr, "pil_loop: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pil_loop: %s\n", e.what());
+    return 2;
+  }
+}
