@@ -5,6 +5,11 @@ set(FINGERSMC_PIL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/embedded)
 
 # ---- the protocol alone (host, no QEMU) -----------------------------------
 fingersmc_add_test(test_pil_protocol SOURCES ${FINGERSMC_PIL_DIR}/pil_protocol_test.cpp LABELS "pil")
+# The host link without QEMU: a scripted firmware, start-up failures, raw mode on a pty pair.
+if(TARGET fingersmc::pil)
+  fingersmc_add_test(test_pil_controller SOURCES ${FINGERSMC_PIL_DIR}/pil_controller_test.cpp
+    LIBS fingersmc::pil LABELS "pil")
+endif()
 
 # ---- the closed-loop driver (host + firmware over the link) -----------------
 if(TARGET fingersmc::sim AND TARGET fingersmc::io AND TARGET fingersmc::pil)
