@@ -22,7 +22,7 @@ inline constexpr double kRateTolerance_rad_s = 1e-4;
 /// Largest sigma difference, absolute: sigma crosses zero by design, so a
 /// relative bound would divide by a joint's small peak. Lambda (50 1/s)
 /// times the angle tolerance and two float ulps of an angle below 2 rad,
-/// plus the rate tolerance and two ulps of a rate below 8 rad/s: 1.6e-4.
+/// plus the rate tolerance and two ulps of a rate below 8 rad/s: 1.8e-4.
 inline constexpr double kSigmaTolerance_rad_s =
     50.0 * (kAngleTolerance_rad + 2 * 2.384185791015625e-7) + kRateTolerance_rad_s + 2 * 9.5367431640625e-7;
 
