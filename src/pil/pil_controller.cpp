@@ -160,14 +160,13 @@ PilController::Frame PilController::expect(std::uint8_t expected, long sample,
   }
 }
 
-PilIdentity PilController::handshake(const SmcOptions& options) {
+PilController::Frame PilController::awaitHello() {
   // Hello until an answer: a board may still be booting, and a
   // pseudo-terminal may drop what arrives before it is connected. Boot
   // announcements and line noise from before the hello are skipped.
   const Clock::time_point give_up = Clock::now() + handshake_timeout_;
   Frame f;
-  bool answered = false;
-  while (!answered) {
+  for (;;) {
     if (Clock::now() >= give_up) {
       throw PilError(PilFault::timeout, kNoSample,
                      "the firmware did not answer the hello within " +
@@ -188,12 +187,13 @@ PilIdentity PilController::handshake(const SmcOptions& options) {
       if (f.type != FINGERSMC_PIL_HANDSHAKE || f.payload.size() != FINGERSMC_PIL_HANDSHAKE_BYTES) continue;
       fingersmc_pil_handshake h;
       fingersmc_pil_decode_handshake(f.payload.data(), &h);
-      if (h.cause == FINGERSMC_PIL_CAUSE_HELLO) {
-        answered = true;
-        break;
-      }
+      if (h.cause == FINGERSMC_PIL_CAUSE_HELLO) return f;
     }
   }
+}
+
+PilIdentity PilController::handshake(const SmcOptions& options) {
+  const Frame f = awaitHello();
   have_rx_seq_ = true;
   next_rx_seq_ = static_cast<std::uint16_t>(f.seq + 1u);
   fingersmc_pil_handshake h;

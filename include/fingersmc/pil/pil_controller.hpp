@@ -61,6 +61,8 @@ class PilController {
     std::vector<std::uint8_t> payload;
   };
   void send(std::uint8_t type, const std::uint8_t* payload, std::size_t n);
+  /// Sends hello until a handshake answers it (handshake_timeout_).
+  Frame awaitHello();
   /// The next frame into `out`; false at the deadline; a frame that fails
   /// to decode throws PilError at `sample`.
   bool tryReceive(Clock::time_point deadline, long sample, Frame& out);
