@@ -58,6 +58,9 @@ if(TARGET fingersmc_pil_loop AND FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITI
     --fault-mu 2e-3)
   fingersmc_pil_add_qemu_test(pil_qemu_exact_model_scale 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact
     --model-scale 0.8)
+  # The same controller through the firmware's C interface (fingersmc_smc_f).
+  fingersmc_pil_add_qemu_test(pil_qemu_exact_c_interface 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact
+    --interface c)
   # Default flags (VFMA on the target): within the derived tolerances.
   fingersmc_pil_add_qemu_test(pil_qemu_tolerance_default 0 "differences to the host" path
     --qemu ${_pil_bin}/pil_firmware.elf --expect tolerance)

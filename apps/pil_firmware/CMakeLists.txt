@@ -48,8 +48,11 @@ target_compile_options(fingersmc_warnings INTERFACE
 
 include(${FINGERSMC_SOURCE_DIR}/cmake/boards/mps2-an386/board.cmake)
 
+# The C interface is compiled into each image (not one library for all),
+# so that the image's floating-point flags apply to it too.
 function(fingersmc_pil_image name)
-  fingersmc_board_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/pil_main.cpp)
+  fingersmc_board_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/pil_main.cpp
+    ${FINGERSMC_SOURCE_DIR}/src/c/fingersmc_c.cpp)
   target_link_libraries(${name} PRIVATE fingersmc_core fingersmc_warnings)
   target_compile_definitions(${name} PRIVATE FINGERSMC_PIL_BUILD_ID=${_build_id}u ${ARGN})
 endfunction()

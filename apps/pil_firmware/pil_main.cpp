@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "board.h"
+#include "c_options.hpp"
 #include "fingersmc/pil/messages.h"
 #include "fingersmc/pil/smc_options_wire.hpp"
 #include "uart.h"
@@ -23,7 +24,12 @@ namespace {
 
 using Controller = fingersmc::SlidingModeController<float>;
 
-Controller controller;    // default options until the host sends its own
+// The controller in one of its two interfaces (options byte 3): the C++
+// class, or the C interface a C firmware would call.
+Controller controller;  // default options until the host sends its own
+fingersmc_smc_f c_controller;
+fingersmc::pil::SmcOptions c_options;  // what c_controller was initialized with
+std::uint8_t interface = FINGERSMC_PIL_INTERFACE_CPP;
 bool configured = false;  // states are refused until options arrive
 std::uint16_t tx_seq = 0;
 std::uint8_t rx[FINGERSMC_PIL_MAX_FRAME_BYTES];
@@ -50,14 +56,23 @@ void sendError(std::uint8_t code, std::uint8_t rejected_type, std::uint16_t reje
   send(FINGERSMC_PIL_ERROR, p, sizeof p);
 }
 
+// The digest of the options the controller in use holds, re-encoded from
+// its own fields: it proves what the firmware runs, not what it received.
+std::uint32_t runningDigest() {
+  return interface == FINGERSMC_PIL_INTERFACE_C
+             ? fingersmc::pil::smcOptionsDigest(c_options, interface)
+             : fingersmc::pil::smcOptionsDigest(controller.options(), interface);
+}
+
 void sendHandshake(std::uint8_t cause) {
   fingersmc_pil_handshake h{};
   h.version = FINGERSMC_PIL_VERSION;
   h.scalar = FINGERSMC_PIL_SCALAR_FLOAT32;
   h.cause = cause;
   h.build_id = FINGERSMC_PIL_BUILD_ID;
-  h.controllers = 1u << FINGERSMC_PIL_CONTROLLER_SMC;
-  h.options_digest = fingersmc::pil::smcOptionsDigest(controller.options());
+  h.controllers = (1u << FINGERSMC_PIL_CONTROLLER_SMC) |
+                  (1u << (FINGERSMC_PIL_C_INTERFACE_BIT + FINGERSMC_PIL_CONTROLLER_SMC));
+  h.options_digest = runningDigest();
   std::uint8_t p[FINGERSMC_PIL_HANDSHAKE_BYTES];
   fingersmc_pil_encode_handshake(&h, p);
   send(FINGERSMC_PIL_HANDSHAKE, p, sizeof p);
@@ -86,10 +101,47 @@ __attribute__((noinline)) void timedStep(const fingersmc::JointState<float>& x,
   u = controller.step(x, r, f);
 }
 
+__attribute__((noinline)) fingersmc_status timedStepC(const fingersmc_state_f& x,
+                                                      const fingersmc_reference_f& r, float* u,
+                                                      fingersmc_tendon_forces_f& f) {
+  return fingersmc_smc_f_step_tendons(&c_controller, &x, &r, u, &f);
+}
+
 template <class Vector>
 void copyOut(const Vector& v, float* out) {
   for (int i = 0; i < fingersmc::kJoints; ++i) out[i] = v(i);
 }
+
+// One step through the C interface; the C interface reports no separate
+// allocation status, so the command's allocation_status stays 0.
+void stepC(const fingersmc_pil_state& s, fingersmc_pil_command& c) {
+  fingersmc_state_f x;
+  fingersmc_reference_f r;
+  for (int i = 0; i < fingersmc::kJoints; ++i) {
+    x.theta_rad[i] = s.theta_rad[i];
+    x.omega_rad_s[i] = s.omega_rad_s[i];
+    r.theta_rad[i] = s.ref_theta_rad[i];
+    r.omega_rad_s[i] = s.ref_omega_rad_s[i];
+    r.alpha_rad_s2[i] = s.ref_alpha_rad_s2[i];
+  }
+  fingersmc_tendon_forces_f f;
+  board_systick_free_running();
+  const std::uint32_t t0 = board_systick_now();
+  const fingersmc_status status = timedStepC(x, r, c.u_Nm, f);
+  const std::uint32_t t1 = board_systick_now();
+  for (int i = 0; i < fingersmc::kJoints; ++i) {
+    c.flexor_N[i] = f.flexor_N[i];
+    c.extensor_N[i] = f.extensor_N[i];
+  }
+  fingersmc_smc_f_sigma(&c_controller, c.sigma_rad_s);
+  fingersmc_smc_f_u_eq_hat(&c_controller, c.u_eq_hat_Nm);
+  c.status = static_cast<std::uint8_t>(status);
+  c.fault = fingersmc_smc_f_fault(&c_controller) != 0 ? 1u : 0u;
+  c.fault_count = fingersmc_smc_f_fault_count(&c_controller);
+  c.step_ticks = board_systick_elapsed(t0, t1);
+}
+
+void stepCpp(const fingersmc_pil_state& s, fingersmc_pil_command& c);
 
 void onState(const fingersmc_pil_frame& frame) {
   if (!configured) {
@@ -101,6 +153,19 @@ void onState(const fingersmc_pil_frame& frame) {
 #ifdef FINGERSMC_PIL_RESET_AT_SAMPLE
   if (s.k == FINGERSMC_PIL_RESET_AT_SAMPLE) systemReset();
 #endif
+  fingersmc_pil_command c{};
+  c.k = s.k;
+  if (interface == FINGERSMC_PIL_INTERFACE_C) {
+    stepC(s, c);
+  } else {
+    stepCpp(s, c);
+  }
+  std::uint8_t p[FINGERSMC_PIL_COMMAND_BYTES];
+  fingersmc_pil_encode_command(&c, p);
+  send(FINGERSMC_PIL_COMMAND, p, sizeof p);
+}
+
+void stepCpp(const fingersmc_pil_state& s, fingersmc_pil_command& c) {
   fingersmc::JointState<float> x;
   fingersmc::ReferenceSample<float> r;
   for (int i = 0; i < fingersmc::kJoints; ++i) {
@@ -119,9 +184,6 @@ void onState(const fingersmc_pil_frame& frame) {
   const std::uint32_t t0 = board_systick_now();
   timedStep(x, r, u, f);
   const std::uint32_t t1 = board_systick_now();
-
-  fingersmc_pil_command c{};
-  c.k = s.k;
   copyOut(u, c.u_Nm);
   copyOut(f.flexor, c.flexor_N);
   copyOut(f.extensor, c.extensor_N);
@@ -132,9 +194,6 @@ void onState(const fingersmc_pil_frame& frame) {
   c.fault = controller.fault() ? 1u : 0u;
   c.fault_count = controller.faultCount();
   c.step_ticks = board_systick_elapsed(t0, t1);
-  std::uint8_t p[FINGERSMC_PIL_COMMAND_BYTES];
-  fingersmc_pil_encode_command(&c, p);
-  send(FINGERSMC_PIL_COMMAND, p, sizeof p);
 }
 
 void onOptions(const fingersmc_pil_frame& frame) {
@@ -147,7 +206,7 @@ void onOptions(const fingersmc_pil_frame& frame) {
     return;
   }
   if (!fingersmc::pil::smcOptionsFromWire(w, o)) {
-    sendError(FINGERSMC_PIL_ERROR_INVALID_OPTIONS, frame.type, frame.seq, 0u, "bad filter enum");
+    sendError(FINGERSMC_PIL_ERROR_INVALID_OPTIONS, frame.type, frame.seq, 0u, "bad enum or interface");
     return;
   }
   const fingersmc::ValidationReport report = Controller::validate(o);
@@ -156,12 +215,21 @@ void onOptions(const fingersmc_pil_frame& frame) {
               static_cast<std::uint32_t>(report.total()), report[0].field);
     return;
   }
-  controller = Controller(o);
+  if (w.interface == FINGERSMC_PIL_INTERFACE_C) {
+    const fingersmc_smc_options co = pil_firmware::toC(o);
+    char error[32];
+    if (fingersmc_smc_f_init(&c_controller, &co, error, sizeof error) != FINGERSMC_OK) {
+      sendError(FINGERSMC_PIL_ERROR_INVALID_OPTIONS, frame.type, frame.seq, 1u, error);
+      return;
+    }
+    c_options = pil_firmware::fromC(co);
+  } else {
+    controller = Controller(o);
+  }
+  interface = w.interface;
   configured = true;
-  // The digest of the options as the controller holds them, re-encoded
-  // from its own fields: it proves what the firmware runs, not what it got.
   fingersmc_pil_options_ack a{};
-  a.digest = fingersmc::pil::smcOptionsDigest(controller.options());
+  a.digest = runningDigest();
   std::uint8_t p[FINGERSMC_PIL_OPTIONS_ACK_BYTES];
   fingersmc_pil_encode_options_ack(&a, p);
   send(FINGERSMC_PIL_OPTIONS_ACK, p, sizeof p);
@@ -174,7 +242,11 @@ void onReset(const fingersmc_pil_frame& frame) {
   }
   fingersmc_pil_reset m;
   fingersmc_pil_decode_reset(frame.payload, &m);
-  controller.reset(fingersmc::JointVector<float>(m.theta0_rad[0], m.theta0_rad[1], m.theta0_rad[2]));
+  if (interface == FINGERSMC_PIL_INTERFACE_C) {
+    fingersmc_smc_f_reset(&c_controller, m.theta0_rad);
+  } else {
+    controller.reset(fingersmc::JointVector<float>(m.theta0_rad[0], m.theta0_rad[1], m.theta0_rad[2]));
+  }
   send(FINGERSMC_PIL_RESET_ACK, nullptr, 0u);
 }
 

@@ -69,11 +69,16 @@ PilController::PilController(Target& target, std::chrono::milliseconds sample_ti
                              std::chrono::milliseconds handshake_timeout)
     : target_(target), sample_timeout_(sample_timeout), handshake_timeout_(handshake_timeout) {}
 
-void PilController::send(std::uint8_t type, const std::uint8_t* payload, std::size_t n) {
+void PilController::send(std::uint8_t type, const std::uint8_t* payload, std::size_t n, long sample) {
   std::uint8_t frame[FINGERSMC_PIL_MAX_FRAME_BYTES];
   const std::size_t m = fingersmc_pil_frame_encode(type, tx_seq_, payload, n, frame, sizeof frame);
   ++tx_seq_;
-  target_.write(frame, m);
+  try {
+    target_.write(frame, m);
+  } catch (const PilError& e) {
+    if (e.sample() != kNoSample) throw;
+    throw PilError(e.fault(), sample, e.detail());
+  }
 }
 
 bool PilController::tryReceive(Clock::time_point deadline, long sample, Frame& out) {
@@ -175,7 +180,7 @@ PilController::Frame PilController::awaitHello() {
     fingersmc_pil_hello hello{FINGERSMC_PIL_VERSION};
     std::uint8_t p[FINGERSMC_PIL_HELLO_BYTES];
     fingersmc_pil_encode_hello(&hello, p);
-    send(FINGERSMC_PIL_HELLO, p, sizeof p);
+    send(FINGERSMC_PIL_HELLO, p, sizeof p, kNoSample);
     const Clock::time_point retry = std::min(give_up, Clock::now() + std::chrono::milliseconds(500));
     for (;;) {
       try {
@@ -192,7 +197,7 @@ PilController::Frame PilController::awaitHello() {
   }
 }
 
-PilIdentity PilController::handshake(const SmcOptions& options) {
+PilIdentity PilController::handshake(const SmcOptions& options, PilInterface interface) {
   const Frame f = awaitHello();
   have_rx_seq_ = true;
   next_rx_seq_ = static_cast<std::uint16_t>(f.seq + 1u);
@@ -208,13 +213,18 @@ PilIdentity PilController::handshake(const SmcOptions& options) {
                    "the firmware computes in scalar type " + std::to_string(h.scalar) +
                        "; this host runs float32 (1) controllers only");
   }
-  if ((h.controllers & (1u << FINGERSMC_PIL_CONTROLLER_SMC)) == 0u)
-    throw PilError(PilFault::protocol, kNoSample, "the firmware does not run the paper's SMC");
+  const bool c_api = interface == PilInterface::c;
+  const unsigned bit = (c_api ? FINGERSMC_PIL_C_INTERFACE_BIT : 0u) + FINGERSMC_PIL_CONTROLLER_SMC;
+  if ((h.controllers & (1u << bit)) == 0u) {
+    throw PilError(
+        PilFault::protocol, kNoSample,
+        std::string("the firmware does not run the paper's SMC") + (c_api ? " through the C interface" : ""));
+  }
 
-  const fingersmc_pil_options w = smcOptionsToWire(options);
+  const fingersmc_pil_options w = smcOptionsToWire(options, static_cast<std::uint8_t>(interface));
   std::uint8_t p[FINGERSMC_PIL_OPTIONS_BYTES];
   fingersmc_pil_encode_options(&w, p);
-  send(FINGERSMC_PIL_OPTIONS, p, sizeof p);
+  send(FINGERSMC_PIL_OPTIONS, p, sizeof p, kNoSample);
   const Frame ack = expect(FINGERSMC_PIL_OPTIONS_ACK, kNoSample, handshake_timeout_);
   fingersmc_pil_options_ack a;
   fingersmc_pil_decode_options_ack(ack.payload.data(), &a);
@@ -238,7 +248,7 @@ void PilController::reset(const JointVector<float>& theta0_rad) {
   copyOut(theta0_rad, m.theta0_rad);
   std::uint8_t p[FINGERSMC_PIL_RESET_BYTES];
   fingersmc_pil_encode_reset(&m, p);
-  send(FINGERSMC_PIL_RESET, p, sizeof p);
+  send(FINGERSMC_PIL_RESET, p, sizeof p, 0);
   (void)expect(FINGERSMC_PIL_RESET_ACK, 0, sample_timeout_);
 }
 
@@ -253,7 +263,7 @@ PilCommand PilController::step(long k, const JointState<float>& measured,
   copyOut(reference.alpha, s.ref_alpha_rad_s2);
   std::uint8_t p[FINGERSMC_PIL_STATE_BYTES];
   fingersmc_pil_encode_state(&s, p);
-  send(FINGERSMC_PIL_STATE, p, sizeof p);
+  send(FINGERSMC_PIL_STATE, p, sizeof p, k);
   const Frame f = expect(FINGERSMC_PIL_COMMAND, k, sample_timeout_);
   fingersmc_pil_command c;
   fingersmc_pil_decode_command(f.payload.data(), &c);

@@ -35,6 +35,7 @@ class ScriptedFirmware final : public pil::Target {
   bool reset_ack_for_state = false;  // answers a state with the wrong type
   bool noise_before_hello = true;    // a boot announcement and line noise precede the hello
   bool silent_on_hello = false;      // never answers a hello (no firmware on the line)
+  bool gone_on_state = false;        // the link fails while the host sends a state
 
   void write(const std::uint8_t* data, std::size_t n) override {
     rx_.insert(rx_.end(), data, data + n);
@@ -99,6 +100,7 @@ class ScriptedFirmware final : public pil::Target {
     } else if (f.type == FINGERSMC_PIL_RESET) {
       send(FINGERSMC_PIL_RESET_ACK, nullptr, 0);
     } else if (f.type == FINGERSMC_PIL_STATE) {
+      if (gone_on_state) throw PilError(PilFault::target_exited, pil::kNoSample, "the target went away");
       fingersmc_pil_state s;
       fingersmc_pil_decode_state(f.payload, &s);
       if (silent_on_state) return;
@@ -174,6 +176,14 @@ TEST_CASE("PilController names each protocol fault and its sample", "[pil]") {
     CHECK(std::string(e.what()) ==
           "pil: the firmware speaks protocol version 2, this host version 1 during set-up");
   }
+  SECTION("the C interface asked of a firmware without it") {
+    ScriptedFirmware fw;  // announces the SMC as a C++ class only
+    pil::PilController c(fw, milliseconds(50), milliseconds(200));
+    const PilError e = caught([&] { c.handshake(pil::SmcOptions{}, pil::PilInterface::c); });
+    CHECK(e.fault() == PilFault::protocol);
+    CHECK(std::string(e.what()) ==
+          "pil: the firmware does not run the paper's SMC through the C interface during set-up");
+  }
   SECTION("scalar type") {
     ScriptedFirmware fw;
     fw.scalar = FINGERSMC_PIL_SCALAR_FLOAT64;
@@ -201,6 +211,13 @@ TEST_CASE("PilController names each protocol fault and its sample", "[pil]") {
     CHECK(e.sample() == 0);
     CHECK(std::string(e.what()) ==
           "pil: the firmware did not answer within 50 ms (scripted firmware) at sample 0");
+  }
+  SECTION("a link that fails while the host sends") {
+    ScriptedFirmware fw;
+    fw.gone_on_state = true;
+    const PilError e = caught([&] { run(fw, 3); });
+    CHECK(e.fault() == PilFault::target_exited);
+    CHECK(std::string(e.what()) == "pil: the target went away at sample 0");
   }
   SECTION("error message") {
     ScriptedFirmware fw;

@@ -6,13 +6,15 @@
 //
 //   pil_loop --csv REF.csv (--qemu IMAGE.elf | --serial TTY [--baud N])
 //            [--fault-mu MU] [--model-scale K] [--expect exact|tolerance]
-//            [--timeout-ms MS] [--repeat N]
+//            [--timeout-ms MS] [--repeat N] [--interface cpp|c]
 //            [--inject FAULT --at K [--delay-ms MS]] [--kill-qemu-at K]
 //
 // --expect exact: every u, force, sigma and u_eq_hat of every sample and the
 // whole trajectory must equal the host's bit for bit (both built with
 // -ffp-contract=off); tolerance: within the bounds of docs/embedded.md.
 // --repeat N: N firmware runs whose SysTick counts must all be equal.
+// --interface c: the firmware runs the controller through its C interface
+// (compared with the same host C++ controller).
 // --inject / --kill-qemu-at: the fault tests (pil_fault_target.hpp).
 // Exit status: 0 ok, 1 comparison failed, 2 bad usage, 3 link fault (one
 // line on stderr naming it and the sample).
@@ -47,6 +49,7 @@ struct Args {
   long baud = 115200;
   double fault_mu = -1, model_scale = 1;
   std::string expect = "none";
+  pil::PilInterface interface = pil::PilInterface::cpp;
   long timeout_ms = 2000, repeat = 1, inject_at = -1, kill_at = -1, delay_ms = 0;
   std::optional<pil::test::InjectedFault> inject;
 };
@@ -93,7 +96,11 @@ Args parse(int argc, char** argv) {
       a.kill_at = static_cast<long>(number(f, v));
     else if (f == "--delay-ms")
       a.delay_ms = static_cast<long>(number(f, v));
-    else if (f == "--inject") {
+    else if (f == "--interface") {
+      const std::string name = v;
+      if (name != "cpp" && name != "c") throw UsageError("--interface: '" + name + "' is not cpp or c");
+      a.interface = name == "c" ? pil::PilInterface::c : pil::PilInterface::cpp;
+    } else if (f == "--inject") {
       pil::test::InjectedFault fault;
       if (!pil::test::parseInjectedFault(v, fault))
         throw UsageError(std::string("--inject: unknown fault '") + v + "'");
@@ -160,7 +167,7 @@ std::vector<LoopRow> runFirmware(const Args& a, const sim::ScenarioOptions& o, d
     link = relay.get();
   }
   pil::PilController controller(*link, std::chrono::milliseconds(a.timeout_ms));
-  build = controller.handshake(pil::test::effectiveSmcOptions(o)).build_id;
+  build = controller.handshake(pil::test::effectiveSmcOptions(o), a.interface).build_id;
   const auto start = std::chrono::steady_clock::now();
   std::vector<LoopRow> rows = pil::test::runClosedLoop(
       o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref) {

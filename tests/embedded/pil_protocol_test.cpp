@@ -229,6 +229,7 @@ TEST_CASE("PIL SMC options: documented order, round trip and digest", "[pil]") {
   CHECK(p[0] == FINGERSMC_PIL_CONTROLLER_SMC);
   CHECK(p[1] == 1u);
   CHECK(p[2] == 1u);
+  CHECK(p[3] == FINGERSMC_PIL_INTERFACE_CPP);
   CHECK(u32At(p, 4) == bitsOf(0.002f));           // real 0: dt_s
   CHECK(u32At(p, 8) == bitsOf(0.0123f));          // real 1: mass_kg[0]
   CHECK(u32At(p, 4 + 4 * 38) == bitsOf(5.0f));    // real 38: max_extensor_N[2]
@@ -258,4 +259,12 @@ TEST_CASE("PIL SMC options: documented order, round trip and digest", "[pil]") {
   other = w;
   other.discretization = 2;
   CHECK_FALSE(fingersmc::pil::smcOptionsFromWire(other, back));
+  other = w;
+  other.interface = 2;
+  CHECK_FALSE(fingersmc::pil::smcOptionsFromWire(other, back));
+  // The interface is part of what the digest covers.
+  const fingersmc_pil_options through_c = fingersmc::pil::smcOptionsToWire(o, FINGERSMC_PIL_INTERFACE_C);
+  CHECK(through_c.interface == FINGERSMC_PIL_INTERFACE_C);
+  CHECK(fingersmc::pil::smcOptionsDigest(o, FINGERSMC_PIL_INTERFACE_C) !=
+        fingersmc::pil::smcOptionsDigest(o));
 }

@@ -19,12 +19,20 @@ enum { FINGERSMC_PIL_SCALAR_FLOAT32 = 1, FINGERSMC_PIL_SCALAR_FLOAT64 = 2 };
 /** Why the firmware sent a handshake: it booted, or a HELLO asked. */
 enum { FINGERSMC_PIL_CAUSE_BOOT = 0, FINGERSMC_PIL_CAUSE_HELLO = 1 };
 /** Controller kinds of the options message; the handshake's `controllers`
- * has bit (1 << kind) set for each kind the firmware runs. */
+ * has bit (1 << kind) set for each kind the firmware runs as a C++ class,
+ * and bit (1 << (FINGERSMC_PIL_C_INTERFACE_BIT + kind)) for each it also
+ * runs through the C interface. */
+#define FINGERSMC_PIL_C_INTERFACE_BIT 16
 enum {
   FINGERSMC_PIL_CONTROLLER_SMC = 1,       /**< the paper's SMC, SlidingModeController */
   FINGERSMC_PIL_CONTROLLER_SMC_MODEL = 2, /**< reserved: ModelSlidingModeController */
   FINGERSMC_PIL_CONTROLLER_CTC = 3,       /**< reserved: ComputedTorqueController */
   FINGERSMC_PIL_CONTROLLER_PID = 4        /**< reserved: PidController */
+};
+/** Which interface of the controller the firmware runs (options byte 3). */
+enum {
+  FINGERSMC_PIL_INTERFACE_CPP = 0, /**< the C++ class template, in the firmware's scalar type */
+  FINGERSMC_PIL_INTERFACE_C = 1    /**< the C interface (fingersmc_smc_f, include/fingersmc/c/fingersmc.h) */
 };
 /** Codes of the error message: why the firmware rejected a frame. */
 enum {
@@ -62,6 +70,7 @@ typedef struct {
   uint8_t controller;     /**< FINGERSMC_PIL_CONTROLLER_* */
   uint8_t discretization; /**< FilterDiscretization: 0 zero-order hold, 1 backward Euler */
   uint8_t filter_start;   /**< FilterStart: 0 gravity, 1 zero */
+  uint8_t interface;      /**< FINGERSMC_PIL_INTERFACE_* */
   float dt_s;
   float mass_kg[3], inertia_kgm2[3], length_m[3], com_m[3], attach_m[3], diameter_m[3];
   float tendon_angle_rad[3], viscous_Nms[3], gravity_mps2[2];
@@ -131,15 +140,15 @@ static inline void fingersmc_pil_decode_handshake(const uint8_t* p, fingersmc_pi
   m->options_digest = fingersmc_pil_get_u32(p, &at);
 }
 
-/** The options' bytes: controller, discretization, filter_start, one zero
- * byte, then the 55 reals in field order (dt_s, the model's 26, the
+/** The options' bytes: controller, discretization, filter_start,
+ * interface, then the 55 reals in field order (dt_s, the model's 26, the
  * safety limits' 5, the allocation's 7, the 16 gain slots). */
 static inline void fingersmc_pil_encode_options(const fingersmc_pil_options* m, uint8_t* p) {
   size_t at = 0;
   fingersmc_pil_put_u8(p, &at, m->controller);
   fingersmc_pil_put_u8(p, &at, m->discretization);
   fingersmc_pil_put_u8(p, &at, m->filter_start);
-  fingersmc_pil_put_u8(p, &at, 0u);
+  fingersmc_pil_put_u8(p, &at, m->interface);
   fingersmc_pil_put_f32(p, &at, m->dt_s);
   fingersmc_pil_put_f32s(p, &at, m->mass_kg, 3);
   fingersmc_pil_put_f32s(p, &at, m->inertia_kgm2, 3);
@@ -163,7 +172,7 @@ static inline void fingersmc_pil_decode_options(const uint8_t* p, fingersmc_pil_
   m->controller = fingersmc_pil_get_u8(p, &at);
   m->discretization = fingersmc_pil_get_u8(p, &at);
   m->filter_start = fingersmc_pil_get_u8(p, &at);
-  (void)fingersmc_pil_get_u8(p, &at);
+  m->interface = fingersmc_pil_get_u8(p, &at);
   m->dt_s = fingersmc_pil_get_f32(p, &at);
   fingersmc_pil_get_f32s(p, &at, m->mass_kg, 3);
   fingersmc_pil_get_f32s(p, &at, m->inertia_kgm2, 3);

@@ -15,6 +15,12 @@
 
 namespace fingersmc::pil {
 
+/// Which interface of the controller the firmware is to run.
+enum class PilInterface : std::uint8_t {
+  cpp = 0,  ///< SlidingModeController<float> (FINGERSMC_PIL_INTERFACE_CPP)
+  c = 1,    ///< the C interface fingersmc_smc_f (FINGERSMC_PIL_INTERFACE_C)
+};
+
 /// What the firmware reported in its handshake and options answer.
 struct PilIdentity {
   std::uint16_t version = 0;         ///< its protocol version
@@ -46,9 +52,10 @@ class PilController {
                          std::chrono::milliseconds handshake_timeout = std::chrono::seconds(10));
 
   /// Hello until the firmware answers (boot announcements are skipped),
-  /// checks its protocol version and scalar type, sends `options` and
-  /// checks the digest of the options it runs against the host's.
-  PilIdentity handshake(const SmcOptions& options);
+  /// checks its protocol version and scalar type, sends `options` for the
+  /// controller behind `interface` and checks the digest of the options it
+  /// runs against the host's.
+  PilIdentity handshake(const SmcOptions& options, PilInterface interface = PilInterface::cpp);
   /// Controller reset at th(0) (sample 0 of a run, before its step).
   void reset(const JointVector<float>& theta0_rad);
   /// One sample: sends state k, returns the firmware's command for k.
@@ -60,7 +67,8 @@ class PilController {
     std::uint16_t seq = 0;
     std::vector<std::uint8_t> payload;
   };
-  void send(std::uint8_t type, const std::uint8_t* payload, std::size_t n);
+  /// Sends one frame; a link failure throws PilError at `sample`.
+  void send(std::uint8_t type, const std::uint8_t* payload, std::size_t n, long sample);
   /// Sends hello until a handshake answers it (handshake_timeout_).
   Frame awaitHello();
   /// The next frame into `out`; false at the deadline; a frame that fails

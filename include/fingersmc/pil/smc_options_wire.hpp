@@ -27,10 +27,13 @@ void fromArray(const float* in, Vector& v) noexcept {
 }
 }  // namespace detail
 
-/// The options as the wire carries them (unused gain slots zero).
-inline fingersmc_pil_options smcOptionsToWire(const SmcOptions& o) noexcept {
+/// The options as the wire carries them (unused gain slots zero), for
+/// the firmware to run through `interface` (FINGERSMC_PIL_INTERFACE_*).
+inline fingersmc_pil_options smcOptionsToWire(const SmcOptions& o,
+                                              std::uint8_t interface = FINGERSMC_PIL_INTERFACE_CPP) noexcept {
   fingersmc_pil_options w{};
   w.controller = FINGERSMC_PIL_CONTROLLER_SMC;
+  w.interface = interface;
   w.discretization = static_cast<std::uint8_t>(o.discretization);
   w.filter_start = static_cast<std::uint8_t>(o.filter_start);
   w.dt_s = o.dt_s;
@@ -56,10 +59,12 @@ inline fingersmc_pil_options smcOptionsToWire(const SmcOptions& o) noexcept {
 }
 
 /// The SMC options of a wire message. False (and `o` untouched) when the
-/// message is for another controller or names an unknown discretization
-/// or filter start; the values themselves are checked by validate().
+/// message is for another controller or names an unknown discretization,
+/// filter start or interface; the values themselves are checked by
+/// validate().
 inline bool smcOptionsFromWire(const fingersmc_pil_options& w, SmcOptions& o) noexcept {
-  if (w.controller != FINGERSMC_PIL_CONTROLLER_SMC || w.discretization > 1u || w.filter_start > 1u)
+  if (w.controller != FINGERSMC_PIL_CONTROLLER_SMC || w.discretization > 1u || w.filter_start > 1u ||
+      w.interface > FINGERSMC_PIL_INTERFACE_C)
     return false;
   SmcOptions r;
   r.discretization = static_cast<FilterDiscretization>(w.discretization);
@@ -87,9 +92,11 @@ inline bool smcOptionsFromWire(const fingersmc_pil_options& w, SmcOptions& o) no
   return true;
 }
 
-/// The digest of SMC options (fingersmc_pil_options_digest of their wire form).
-inline std::uint32_t smcOptionsDigest(const SmcOptions& o) noexcept {
-  const fingersmc_pil_options w = smcOptionsToWire(o);
+/// The digest of SMC options run through `interface`
+/// (fingersmc_pil_options_digest of their wire form).
+inline std::uint32_t smcOptionsDigest(const SmcOptions& o,
+                                      std::uint8_t interface = FINGERSMC_PIL_INTERFACE_CPP) noexcept {
+  const fingersmc_pil_options w = smcOptionsToWire(o, interface);
   return fingersmc_pil_options_digest(&w);
 }
 
