@@ -1,10 +1,23 @@
 # Processor-in-the-loop (docs/embedded.md, "Processor-in-the-loop"): the
 # protocol on the host, then the firmware on QEMU in closed loop with the
 # simulated finger, its fault tests and the serial-port path.
+# Host tests only: a cross-compiling configure builds the firmware instead.
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
 set(FINGERSMC_PIL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/embedded)
 
 # ---- the protocol alone (host, no QEMU) -----------------------------------
 fingersmc_add_test(test_pil_protocol SOURCES ${FINGERSMC_PIL_DIR}/pil_protocol_test.cpp LABELS "pil")
+# The same headers from C99, as a C firmware includes them.
+add_executable(test_pil_protocol_c99 ${FINGERSMC_PIL_DIR}/pil_protocol_c99.c)
+target_include_directories(test_pil_protocol_c99 PRIVATE ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(test_pil_protocol_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(test_pil_protocol_c99 PRIVATE
+  $<$<C_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Werror>)
+add_test(NAME test_pil_protocol_c99 COMMAND test_pil_protocol_c99)
+set_tests_properties(test_pil_protocol_c99 PROPERTIES LABELS "pil")
+
 # The host link without QEMU: a scripted firmware, start-up failures, raw mode on a pty pair.
 if(TARGET fingersmc::pil)
   fingersmc_add_test(test_pil_controller SOURCES ${FINGERSMC_PIL_DIR}/pil_controller_test.cpp

@@ -41,7 +41,7 @@ sed 's/^/  stderr: /' "$work/stderr"
 if pgrep -f "$work" >/dev/null; then
   echo "pil_check: a process is left running:"
   pgrep -af "$work" || true
-  pkill -KILL -f "$work" || true
+  for pid in $(pgrep -f "$work"); do kill -KILL "$pid" 2>/dev/null || true; done
   status=1
 fi
 leftover=$(find "$work" -mindepth 1 -maxdepth 1 -name 'fingersmc-pil-*' | head -n 1)
