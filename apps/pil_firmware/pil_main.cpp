@@ -250,6 +250,22 @@ void onReset(const fingersmc_pil_frame& frame) {
   send(FINGERSMC_PIL_RESET_ACK, nullptr, 0u);
 }
 
+// Short texts: the error message holds 31 characters.
+const char* shortName(fingersmc_pil_frame_result r) {
+  switch (r) {
+    case FINGERSMC_PIL_FRAME_BAD_COBS:
+      return "malformed COBS";
+    case FINGERSMC_PIL_FRAME_BAD_LENGTH:
+      return "wrong frame length";
+    case FINGERSMC_PIL_FRAME_BAD_CRC:
+      return "CRC mismatch";
+    case FINGERSMC_PIL_FRAME_UNKNOWN_TYPE:
+      return "unknown message type";
+    default:
+      return "frame too long";
+  }
+}
+
 // Decode failures map one to one onto error codes (messages.h).
 std::uint8_t errorCode(fingersmc_pil_frame_result r) {
   switch (r) {
@@ -270,7 +286,7 @@ void onFrame(std::size_t n) {
   fingersmc_pil_frame frame;
   const fingersmc_pil_frame_result r = fingersmc_pil_frame_decode(rx, n, scratch, sizeof scratch, &frame);
   if (r != FINGERSMC_PIL_FRAME_OK) {
-    sendError(errorCode(r), 0u, 0u, static_cast<std::uint32_t>(n), fingersmc_pil_frame_result_name(r));
+    sendError(errorCode(r), 0u, 0u, static_cast<std::uint32_t>(n), shortName(r));
     return;
   }
   switch (frame.type) {
@@ -310,7 +326,7 @@ int main() {
       continue;
     }
     if (overflow) {
-      sendError(FINGERSMC_PIL_ERROR_TOO_LONG, 0u, 0u, 0u, "frame too long (no delimiter)");
+      sendError(FINGERSMC_PIL_ERROR_TOO_LONG, 0u, 0u, 0u, shortName(FINGERSMC_PIL_FRAME_TOO_LONG));
     } else if (n > 0u) {
       onFrame(n);
     }
