@@ -52,12 +52,14 @@ if(TARGET fingersmc_pil_loop AND FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITI
 
   # fingersmc_pil_add_qemu_test(NAME STATUS REGEX PATH|NOPATH ARGS...): one
   # run of pil_loop under pil_check.sh (status, one-line message, no QEMU
-  # left behind). Skipped without QEMU, except the test that removes it.
+  # left behind). Not run without the cross compiler (no image), nor
+  # without QEMU, except the test that removes QEMU from PATH.
   find_program(FINGERSMC_QEMU_SYSTEM_ARM qemu-system-arm)
+  find_program(FINGERSMC_ARM_NONE_EABI_GCC arm-none-eabi-gcc)
   function(fingersmc_pil_add_qemu_test name status regex path_mode)
     add_test(NAME ${name} COMMAND ${_pil_check} ${status} ${regex} ${path_mode} ${_pil_loop} --csv ${_pil_csv} ${ARGN})
     set_tests_properties(${name} PROPERTIES LABELS "embedded;pil" TIMEOUT 150 FIXTURES_REQUIRED fingersmc_pil_images)
-    if(NOT FINGERSMC_QEMU_SYSTEM_ARM AND path_mode STREQUAL "path")
+    if(NOT FINGERSMC_ARM_NONE_EABI_GCC OR (NOT FINGERSMC_QEMU_SYSTEM_ARM AND path_mode STREQUAL "path"))
       set_tests_properties(${name} PROPERTIES DISABLED ON)
     endif()
   endfunction()
@@ -108,4 +110,7 @@ if(TARGET fingersmc_pil_loop AND FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITI
     COMMAND bash ${FINGERSMC_PIL_DIR}/pil_serial.sh ${_pil_exact} ${_pil_loop} --csv ${_pil_csv} --expect exact)
   set_tests_properties(pil_serial_pty PROPERTIES LABELS "embedded;pil" SKIP_RETURN_CODE 77 TIMEOUT 150
     FIXTURES_REQUIRED fingersmc_pil_images PASS_REGULAR_EXPRESSION "bit-equal to the host")
+  if(NOT FINGERSMC_ARM_NONE_EABI_GCC)
+    set_tests_properties(pil_serial_pty PROPERTIES DISABLED ON)
+  endif()
 endif()
