@@ -3,6 +3,7 @@
 // tick, never accumulated time), plant held at u_k on [t_k, t_k+1).
 #include "fingersmc/sim/scenario.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -14,18 +15,39 @@
 
 namespace fingersmc::sim {
 
-const char* toString(ControllerKind k) noexcept {
-  switch (k) {
-    case ControllerKind::smc:
-      return "smc";
-    case ControllerKind::smc_model:
-      return "smc-model";
-    case ControllerKind::ctc:
-      return "ctc";
-    case ControllerKind::pid:
-      return "pid";
+const char* controllerName(const ControllerOptions& o) noexcept {
+  return std::visit(
+      [](const auto& own) {
+        using C = typename ControllerForOptions<std::decay_t<decltype(own)>, ControllerTypes<double>>::type;
+        return ControllerTraits<C>::kName;
+      },
+      o);
+}
+
+const char* toString(ControllerScalar s) noexcept {
+  switch (s) {
+    case ControllerScalar::float64:
+      return "double";
+    case ControllerScalar::float32:
+      return "float";
   }
   return "unknown";
+}
+
+std::optional<ControllerOptions> controllerOptionsNamed(std::string_view name) {
+  std::optional<ControllerOptions> found;
+  forEachType(ControllerTypes<double>{}, [&](auto tag) {
+    using C = typename decltype(tag)::type;
+    if (!found && name == ControllerTraits<C>::kName) found.emplace(std::in_place_type<typename C::Options>);
+  });
+  return found;
+}
+
+std::vector<std::string> controllerNames() {
+  std::vector<std::string> names;
+  forEachType(ControllerTypes<double>{},
+              [&](auto tag) { names.emplace_back(ControllerTraits<typename decltype(tag)::type>::kName); });
+  return names;
 }
 
 namespace {
@@ -71,24 +93,73 @@ void validateReference(ValidationReport& r, const PolynomialReference<double>& r
   }
 }
 
-/// The controllers a run can hold; std::visit dispatches without virtual
-/// calls (no virtual function on the control path).
-using AnyController = std::variant<SlidingModeController<double>, ModelSlidingModeController<double>,
-                                   ComputedTorqueController<double>, PidController<double>>;
+template <class List>
+struct VariantOf;
+template <class... C>
+struct VariantOf<TypeList<C...>> {
+  using type = std::variant<C...>;
+};
+
+template <class A, class B>
+struct Concat;
+template <class... A, class... B>
+struct Concat<TypeList<A...>, TypeList<B...>> {
+  using type = TypeList<A..., B...>;
+};
+
+/// The controllers a run can hold, in double and in float; std::visit
+/// dispatches without virtual calls (no virtual function on the control
+/// path).
+using AnyController = VariantOf<Concat<ControllerTypes<double>, ControllerTypes<float>>::type>::type;
+
+/// The controller whose options `Options` are.
+template <class Options>
+using ControllerOf = typename ControllerForOptions<Options, ControllerTypes<double>>::type;
 
 AnyController makeController(const ScenarioOptions& o) {
-  switch (o.controller) {
-    case ControllerKind::smc:
-      return AnyController(std::in_place_type<SlidingModeController<double>>, effectiveOptions(o, o.smc));
-    case ControllerKind::smc_model:
-      return AnyController(std::in_place_type<ModelSlidingModeController<double>>,
-                           effectiveOptions(o, o.smc_model));
-    case ControllerKind::ctc:
-      return AnyController(std::in_place_type<ComputedTorqueController<double>>, effectiveOptions(o, o.ctc));
-    case ControllerKind::pid:
-      return AnyController(std::in_place_type<PidController<double>>, effectiveOptions(o, o.pid));
+  return std::visit(
+      [&](const auto& own) {
+        using C = ControllerOf<std::decay_t<decltype(own)>>;
+        using F = typename RebindScalar<C, float>::type;
+        switch (o.controller_scalar) {
+          case ControllerScalar::float64:
+            break;
+          case ControllerScalar::float32:
+            return AnyController(std::in_place_type<F>,
+                                 castControllerOptions<float, C>(effectiveOptions(o, own)));
+        }
+        return AnyController(std::in_place_type<C>, effectiveOptions(o, own));
+      },
+      o.controller);
+}
+
+/// One controller step on the measured state (in the controller's own
+/// scalar type: a float controller sees the state rounded to float, as
+/// firmware does), its outputs put into the row and the counters.
+template <class C>
+JointVector<double> stepController(C& c, long k, const JointState<double>& seen,
+                                   const ReferenceSample<double>& ref,
+                                   const JointVector<double>& comparison_lambda, TraceRow& row,
+                                   ScenarioResult& result) {
+  using S = typename std::decay_t<decltype(c.u())>::Scalar;
+  const JointState<S> x{seen.theta.template cast<S>(), seen.omega.template cast<S>()};
+  const ReferenceSample<S> r{ref.theta.template cast<S>(), ref.omega.template cast<S>(),
+                             ref.alpha.template cast<S>()};
+  if (k == 0) c.reset(x.theta);
+  TendonForces<S> forces;
+  const JointVector<double> u = c.step(x, r, forces).template cast<double>();
+  row.forces.flexor = forces.flexor.template cast<double>();
+  row.forces.extensor = forces.extensor.template cast<double>();
+  if constexpr (ControllerTraits<C>::kHasSlidingVariable) {
+    row.sigma = c.sigma().template cast<double>();
+  } else {
+    // No sliding variable: spec 5's sigma with the paper's slopes, for comparison.
+    row.sigma = comparison_lambda.cwiseProduct(ref.theta - seen.theta) + (ref.omega - seen.omega);
   }
-  throw std::invalid_argument("controller: unknown kind");
+  row.u_eq_hat = c.uEqHat().template cast<double>();
+  if (c.status() == Status::clipped || c.allocationStatus() == Status::clipped) ++result.clipped_samples;
+  result.controller_faults = c.faultCount();
+  return u;
 }
 
 /// Validates the selected controller's effective options under `prefix`;
@@ -96,25 +167,63 @@ AnyController makeController(const ScenarioOptions& o) {
 /// under their own names already.
 template <class Controller>
 void validateController(ValidationReport& r, const ScenarioOptions& o,
-                        const typename Controller::Options& own, const char* prefix, bool dt_ok) {
+                        const typename Controller::Options& own, bool dt_ok) {
   typename Controller::Options c = own;
   c.dt_s = dt_ok ? o.dt_s : 1e-3;
   c.allocation = AllocationOptions<double>{};
   const bool model_reported = o.controller_model_from_plant && !fingersmc::validate(o.plant.params).ok();
   const bool scale_ok = std::isfinite(o.model_scale) && o.model_scale > 0.0;
   c.model = model_reported || !scale_ok ? Params<double>{} : controllerModel(o, own.model);
-  appendPrefixed(r, Controller::validate(c), prefix);
+  const std::string prefix = std::string(ControllerTraits<Controller>::kField) + ".";
+  const ValidationReport own_report = Controller::validate(c);
+  appendPrefixed(r, own_report, prefix.c_str());
+  // In float a valid double option can still fail (a dt that underflows).
+  if (own_report.ok() && o.controller_scalar == ControllerScalar::float32) {
+    using F = typename RebindScalar<Controller, float>::type;
+    appendPrefixed(r, F::validate(castControllerOptions<float, Controller>(c)), prefix.c_str());
+  }
 }
 
-/// Controllers whose sigma() is the sliding variable of spec 5.
-template <class C>
-struct HasSlidingVariable : std::false_type {};
-template <>
-struct HasSlidingVariable<SlidingModeController<double>> : std::true_type {};
-template <>
-struct HasSlidingVariable<ModelSlidingModeController<double>> : std::true_type {};
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+/// Throws DivergenceError when the row just delivered leaves the bounds.
+void checkDivergence(const DivergenceOptions& d, long k, const TraceRow& row, long consecutive_faults) {
+  static const char* const kJointNames[kJoints] = {"MCP", "PIP", "DIP"};
+  const JointState<double> state{row.theta, row.omega};
+  for (int i = 0; i < kJoints; ++i) {
+    const double th = row.theta(i);
+    if (std::abs(th) > d.max_abs_angle_rad || std::isnan(th)) {
+      throw DivergenceError(DivergenceKind::angle, k, row.t_s, i, th, state,
+                            "diverged at sample " + std::to_string(k) + " (t = " + shortest(row.t_s) +
+                                " s): " + kJointNames[i] + " angle " + shortest(th) + " rad (" +
+                                shortest(th * kRadToDeg) + " deg) is beyond the limit of " +
+                                shortest(d.max_abs_angle_rad) + " rad");
+    }
+  }
+  if (d.max_consecutive_faults > 0 && consecutive_faults >= d.max_consecutive_faults) {
+    throw DivergenceError(DivergenceKind::faulting, k, row.t_s, -1, static_cast<double>(consecutive_faults),
+                          state,
+                          "diverged at sample " + std::to_string(k) + " (t = " + shortest(row.t_s) +
+                              " s): the controller rejected " + std::to_string(consecutive_faults) +
+                              " measurements in a row (the limit)");
+  }
+}
 
 }  // namespace
+
+ValidationReport DivergenceOptions::validate(const DivergenceOptions& o) {
+  ValidationReport r;
+  if (std::isnan(o.max_abs_angle_rad) || !(o.max_abs_angle_rad > 0.0))
+    r.add("max_abs_angle_rad", -1, "must be positive (infinity for no limit)", o.max_abs_angle_rad);
+  if (o.max_consecutive_faults < 0)
+    r.add("max_consecutive_faults", -1, "must not be negative (0 for no limit)",
+          static_cast<double>(o.max_consecutive_faults));
+  return r;
+}
 
 ValidationReport ScenarioOptions::validate(const ScenarioOptions& o) {
   ValidationReport r;
@@ -139,23 +248,14 @@ ValidationReport ScenarioOptions::validate(const ScenarioOptions& o) {
   appendPrefixed(r, plant, "plant.");
   appendPrefixed(r, fingersmc::validate(o.allocation), "allocation.");
   appendPrefixed(r, MeasurementOptions::validate(o.measurement), "measurement.");
-  switch (o.controller) {
-    case ControllerKind::smc:
-      validateController<SlidingModeController<double>>(r, o, o.smc, "smc.", dt_ok);
-      break;
-    case ControllerKind::smc_model:
-      validateController<ModelSlidingModeController<double>>(r, o, o.smc_model, "smc_model.", dt_ok);
-      break;
-    case ControllerKind::ctc:
-      validateController<ComputedTorqueController<double>>(r, o, o.ctc, "ctc.", dt_ok);
-      break;
-    case ControllerKind::pid:
-      validateController<PidController<double>>(r, o, o.pid, "pid.", dt_ok);
-      break;
-    default:
-      r.add("controller", -1, "is not a known controller kind",
-            static_cast<double>(static_cast<int>(o.controller)));
-  }
+  appendPrefixed(r, DivergenceOptions::validate(o.divergence), "divergence.");
+  if (o.controller_scalar != ControllerScalar::float64 && o.controller_scalar != ControllerScalar::float32)
+    r.add("controller_scalar", -1, "is not a known scalar type", static_cast<double>(o.controller_scalar));
+  std::visit(
+      [&](const auto& own) {
+        validateController<ControllerOf<std::decay_t<decltype(own)>>>(r, o, own, dt_ok);
+      },
+      o.controller);
   return r;
 }
 
@@ -174,12 +274,20 @@ long sampleCount(const ScenarioOptions& o) noexcept {
   return n < 1 ? 1 : n;
 }
 
-ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
+namespace {
+
+/// The sampled loop; `step(k, measured, reference, row, result)` computes
+/// u_k (and fills the row's controller columns), then returns whether the
+/// controller rejected the measurement.
+void requireValid(const ScenarioOptions& o) {
   const ValidationReport r = ScenarioOptions::validate(o);
   if (!r.ok()) throw std::invalid_argument("invalid scenario: " + describe(r));
+}
+
+template <class Step>
+ScenarioResult runLoop(const ScenarioOptions& o, const RowSink& sink, Step&& step) {
   const long n_samples = sampleCount(o);
 
-  AnyController controller = makeController(o);
   Plant plant(o.plant);
   const Model<double> plant_model(o.plant.params);  // tip position and R(th) of the real finger
   Sensor sensor(o.measurement);
@@ -191,6 +299,7 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
   }
   plant.reset(x0, 0.0);
 
+  long consecutive_faults = 0;
   ScenarioResult result;
   const auto wall_start = std::chrono::steady_clock::now();
   TraceRow row;
@@ -200,23 +309,7 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
     const JointState<double> seen = sensor.measure(x);
     const ReferenceSample<double> ref = o.reference.evaluate(t_k);
     JointVector<double> u;
-    std::visit(
-        [&](auto& c) {
-          using C = std::decay_t<decltype(c)>;
-          if (k == 0) c.reset(seen.theta);
-          u = c.step(seen, ref, row.forces);
-          if constexpr (HasSlidingVariable<C>::value) {
-            row.sigma = c.sigma();
-          } else {
-            // No sliding variable: spec 5's sigma with the SMC's slopes, for comparison.
-            row.sigma = o.smc.lambda_per_s.cwiseProduct(ref.theta - seen.theta) + (ref.omega - seen.omega);
-          }
-          row.u_eq_hat = c.uEqHat();
-          if (c.status() == Status::clipped || c.allocationStatus() == Status::clipped)
-            ++result.clipped_samples;
-          result.controller_faults = c.faultCount();
-        },
-        controller);
+    const bool controller_faulted = step(k, seen, ref, row, result, u);
     const Trig<double> trig(x.theta);
     const JointVector<double> input =
         o.drive_through_tendons ? tendonMap(plant_model, trig).jointTorques(row.forces) : u;
@@ -229,12 +322,56 @@ ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
     row.tau_fault_2_Nm = plant.faultTorque(input);
     sink(row);
     ++result.row_count;
+    consecutive_faults = controller_faulted ? consecutive_faults + 1 : 0;
+    try {
+      checkDivergence(o.divergence, k, row, consecutive_faults);
+    } catch (DivergenceError& e) {
+      e.setCounters({plant.stats(), result.controller_faults, result.clipped_samples});
+      throw;
+    }
     if (k < n_samples) plant.advance(static_cast<double>(k + 1) * o.dt_s, input);
   }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.stats = plant.stats();
   result.simulated_time_s = static_cast<double>(n_samples) * o.dt_s;
   return result;
+}
+
+}  // namespace
+
+ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink) {
+  requireValid(o);
+  AnyController controller = makeController(o);
+  const JointVector<double> comparison_lambda = SlidingModeController<double>::Options{}.lambda_per_s;
+  return runLoop(o, sink,
+                 [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref,
+                     TraceRow& row, ScenarioResult& result, JointVector<double>& u) {
+                   return std::visit(
+                       [&](auto& c) {
+                         u = stepController(c, k, seen, ref, comparison_lambda, row, result);
+                         return c.fault();
+                       },
+                       controller);
+                 });
+}
+
+ScenarioResult runScenario(const ScenarioOptions& o, const RowSink& sink,
+                           const ExternalController& external) {
+  requireValid(o);
+  std::uint32_t faults = 0;
+  return runLoop(o, sink,
+                 [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref,
+                     TraceRow& row, ScenarioResult& result, JointVector<double>& u) {
+                   const ExternalStep out = external(k, seen, ref);
+                   u = out.u;
+                   row.sigma = out.sigma;
+                   row.u_eq_hat = out.u_eq_hat;
+                   row.forces = out.forces;
+                   faults += out.fault ? 1u : 0u;
+                   result.controller_faults = faults;
+                   if (out.clipped) ++result.clipped_samples;
+                   return out.fault;
+                 });
 }
 
 ScenarioResult runScenario(const ScenarioOptions& o) {

@@ -2,6 +2,8 @@
 #include "pil_closed_loop.hpp"
 
 #include <stdexcept>
+#include <string>
+#include <variant>
 
 #include "fingersmc/kinematics.hpp"
 #include "fingersmc/sim/measurement.hpp"
@@ -10,37 +12,19 @@
 
 namespace fingersmc::pil::test {
 
-namespace {
-template <class Vector>
-auto toFloat(const Vector& v) {
-  return v.template cast<float>().eval();
-}
-}  // namespace
-
 SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOptions& o) {
+  const auto* own = std::get_if<SlidingModeController<double>::Options>(&o.controller);
+  if (own == nullptr)
+    throw std::invalid_argument(std::string("the firmware runs the paper's SMC, the scenario names ") +
+                                sim::controllerName(o.controller));
   // As scenario.cpp's effectiveOptions(): dt, allocation and model of the scenario.
-  SlidingModeController<double>::Options d = o.smc;
+  SlidingModeController<double>::Options d = *own;
   d.dt_s = o.dt_s;
   d.allocation = o.allocation;
-  d.model = o.controller_model_from_plant ? o.plant.params : o.smc.model;
+  d.model = o.controller_model_from_plant ? o.plant.params : own->model;
   d.model.mass_kg *= o.model_scale;
   d.model.inertia_kgm2 *= o.model_scale;
-
-  SlidingModeController<float>::Options f;
-  f.lambda_per_s = toFloat(d.lambda_per_s);
-  f.gamma_per_s = toFloat(d.gamma_per_s);
-  f.filter_tau_s = static_cast<float>(d.filter_tau_s);
-  f.dt_s = static_cast<float>(d.dt_s);
-  f.discretization = d.discretization;
-  f.filter_start = d.filter_start;
-  f.model = d.model.cast<float>();
-  f.safety.max_abs_angle_rad = static_cast<float>(d.safety.max_abs_angle_rad);
-  f.safety.max_abs_rate_rad_s = static_cast<float>(d.safety.max_abs_rate_rad_s);
-  f.safety.max_abs_torque_Nm = toFloat(d.safety.max_abs_torque_Nm);
-  f.allocation.pretension_N = static_cast<float>(d.allocation.pretension_N);
-  f.allocation.max_flexor_N = toFloat(d.allocation.max_flexor_N);
-  f.allocation.max_extensor_N = toFloat(d.allocation.max_extensor_N);
-  return f;
+  return castControllerOptions<float, SlidingModeController<double>>(d);
 }
 
 std::vector<LoopRow> runClosedLoop(const sim::ScenarioOptions& o, const ControllerHook& controller) {
