@@ -5,11 +5,6 @@
 #include <string>
 #include <variant>
 
-#include "fingersmc/kinematics.hpp"
-#include "fingersmc/sim/measurement.hpp"
-#include "fingersmc/sim/plant.hpp"
-#include "fingersmc/tendons.hpp"
-
 namespace fingersmc::pil::test {
 
 SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOptions& o) {
@@ -28,35 +23,35 @@ SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOpt
 }
 
 std::vector<LoopRow> runClosedLoop(const sim::ScenarioOptions& o, const ControllerHook& controller) {
-  const ValidationReport r = sim::ScenarioOptions::validate(o);
-  if (!r.ok()) throw std::invalid_argument("invalid scenario: " + sim::describe(r));
-  const long n_samples = sim::sampleCount(o);
-  sim::Plant plant(o.plant);
-  const Model<double> plant_model(o.plant.params);
-  sim::Sensor sensor(o.measurement);
-  JointState<double> x0 = o.initial_state;
-  if (o.start_on_reference) {
-    x0.theta = o.reference.evaluate(0.0).theta;
-    x0.omega.setZero();
-  }
-  plant.reset(x0, 0.0);
-
+  // runScenario's own loop (plant, sensor, tendons, divergence bounds),
+  // with u_k from outside; the hook's outputs and the true states are
+  // collected side by side, one per sample.
   std::vector<LoopRow> rows;
-  rows.reserve(static_cast<std::size_t>(n_samples) + 1u);
-  for (long k = 0; k <= n_samples; ++k) {
-    const double t_k = static_cast<double>(k) * o.dt_s;
-    const JointState<double>& x = plant.state();
-    const JointState<double> seen = sensor.measure(x);
-    const ReferenceSample<double> ref = o.reference.evaluate(t_k);
+  rows.reserve(static_cast<std::size_t>(sim::sampleCount(o)) + 1u);
+  const sim::ExternalController external = [&](long k, const JointState<double>& seen,
+                                               const ReferenceSample<double>& ref) {
     LoopRow row;
-    row.x = x;
     row.out = controller(k, seen, ref);
-    const JointVector<double> input =
-        o.drive_through_tendons ? tendonMap(plant_model, Trig<double>(x.theta)).jointTorques(row.out.forces)
-                                : row.out.u;
     rows.push_back(row);
-    if (k < n_samples) plant.advance(static_cast<double>(k + 1) * o.dt_s, input);
-  }
+    sim::ExternalStep step;
+    step.u = row.out.u;
+    step.sigma = row.out.sigma;
+    step.u_eq_hat = row.out.u_eq_hat;
+    step.forces = row.out.forces;
+    step.fault = row.out.fault;
+    step.clipped = row.out.clipped;
+    return step;
+  };
+  std::size_t seen_rows = 0;
+  sim::runScenario(
+      o,
+      [&](const sim::TraceRow& r) {
+        rows[seen_rows].x.theta = r.theta;
+        rows[seen_rows].x.omega = r.omega;
+        ++seen_rows;
+      },
+      external);
+  rows.resize(seen_rows);
   return rows;
 }
 

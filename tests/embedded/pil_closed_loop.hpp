@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The closed loop of the processor-in-the-loop driver: exactly the sampled
-// loop of src/sim/scenario.cpp's runScenario (measure, reference at
-// t_k = k dt, controller step, plant advance), with the controller behind
-// a hook, so that the firmware and a host controller run the same loop.
-// Kept thin on purpose: runScenario with an external-controller hook
-// replaces it once that exists.
+// The closed loop of the processor-in-the-loop driver: runScenario with an
+// external controller (measure, reference at t_k = k dt, controller step,
+// plant advance), the controller behind a hook, so that the firmware and
+// a host controller run the same loop as finger_sim.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +19,8 @@ struct StepOutput {
   TendonForces<double> forces{};
   JointVector<double> sigma = JointVector<double>::Zero();
   JointVector<double> u_eq_hat = JointVector<double>::Zero();
+  bool fault = false;            ///< the step rejected the measurement
+  bool clipped = false;          ///< a torque or force limit was active
   std::uint32_t step_ticks = 0;  ///< firmware only: the step's SysTick count
 };
 
@@ -34,7 +34,8 @@ struct LoopRow {
   StepOutput out;
 };
 
-/// Runs the scenario's loop (validated options) with `controller`.
+/// Runs the scenario (runScenario with `controller` outside) and returns
+/// one row per sample: the true state at t_k and the controller's output.
 std::vector<LoopRow> runClosedLoop(const sim::ScenarioOptions& o, const ControllerHook& controller);
 
 /// The SMC options runScenario gives its controller (the scenario's dt,

@@ -45,7 +45,8 @@ double relDiff(const std::vector<LoopRow>& f, const std::vector<LoopRow>& h, Get
 
 }  // namespace
 
-bool compare(const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& host, bool exact) {
+bool compare(const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& host, bool exact,
+             const char* what) {
   if (firmware.size() != host.size()) {
     std::printf("pil_loop: %zu firmware samples, %zu host samples\n", firmware.size(), host.size());
     return false;
@@ -64,9 +65,8 @@ bool compare(const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& h
                     allSame(firmware, host, theta, "theta") && allSame(firmware, host, omega, "omega");
     if (ok) {
       std::printf(
-          "pil_loop: u, forces, sigma, u_eq_hat and the trajectory are bit-equal to the host's "
-          "SlidingModeController<float> over %zu samples\n",
-          firmware.size());
+          "pil_loop: u, forces, sigma, u_eq_hat and the trajectory are bit-equal to %s over %zu samples\n",
+          what, firmware.size());
     }
     return ok;
   }

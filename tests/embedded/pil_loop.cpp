@@ -126,6 +126,8 @@ StepOutput fromCommand(const pil::PilCommand& c) {
   s.forces.extensor = c.forces.extensor.cast<double>();
   s.sigma = c.sigma_rad_s.cast<double>();
   s.u_eq_hat = c.u_eq_hat_Nm.cast<double>();
+  s.fault = c.fault;
+  s.clipped = c.status == Status::clipped || c.allocation_status == Status::clipped;
   s.step_ticks = c.step_ticks;
   return s;
 }
@@ -192,11 +194,31 @@ std::vector<LoopRow> runHost(const sim::ScenarioOptions& o) {
         s.forces.extensor = f.extensor.cast<double>();
         s.sigma = c.sigma().cast<double>();
         s.u_eq_hat = c.uEqHat().cast<double>();
+        s.fault = c.fault();
+        s.clipped = c.status() == Status::clipped || c.allocationStatus() == Status::clipped;
         return s;
       });
 }
 
 }  // namespace
+
+/// The scenario's own float run (runScenario with controller_scalar
+/// float32, as finger_sim runs it), in the driver's row form.
+std::vector<LoopRow> runInternalFloat(sim::ScenarioOptions o) {
+  o.controller_scalar = sim::ControllerScalar::float32;
+  std::vector<LoopRow> rows;
+  for (const sim::TraceRow& r : sim::runScenario(o).rows) {
+    LoopRow row;
+    row.x.theta = r.theta;
+    row.x.omega = r.omega;
+    row.out.u = r.u;
+    row.out.forces = r.forces;
+    row.out.sigma = r.sigma;
+    row.out.u_eq_hat = r.u_eq_hat;
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 int main(int argc, char** argv) {
   Args a;
@@ -225,7 +247,17 @@ int main(int argc, char** argv) {
         static_cast<unsigned>(build), n, a.repeat, total_s, loop_s, static_cast<double>(n) / loop_s);
     if (!checkTicks(runs)) return 1;
     if (a.expect == "none") return 0;
-    return compare(runs[0], runHost(o), a.expect == "exact") ? 0 : 1;
+    if (!compare(runs[0], runHost(o), a.expect == "exact")) return 1;
+    // Exact: the firmware also equals the simulator's own float run, as
+    // long as the simulator library cannot fuse a*b+c (it is built with the
+    // project's flags; a target with FMA, e.g. -march=native, may fuse).
+    if (a.expect == "exact") {
+      const bool same = compare(runs[0], runInternalFloat(o), true, "runScenario's float32 controller");
+#ifndef __FMA__
+      if (!same) return 1;
+#endif
+    }
+    return 0;
   } catch (const pil::PilError& e) {
     std::fprintf(stderr, "pil_loop: %s\n", e.what());
     return 3;
