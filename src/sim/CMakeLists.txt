@@ -10,6 +10,12 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode nvecserial sunmatrixd
 
 add_library(fingersmc_sim STATIC
   plant.cpp
+  plant_dynamics.cpp
+  stepper.cpp
+  sundials_stepper.cpp
+  cvode_stepper.cpp
+  erk_stepper.cpp
+  erk_fixed_stepper.cpp
   scenario.cpp
   measurement.cpp
   simulation_error.cpp)

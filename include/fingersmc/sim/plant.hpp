@@ -5,8 +5,12 @@
 // behind a pimpl: no SUNDIALS type appears in this header.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string_view>
 
 #include "fingersmc/params.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
@@ -15,17 +19,54 @@
 
 namespace fingersmc::sim {
 
-/// Which SUNDIALS integrator advances the plant between samples.
+/// An enumerator and its short stable name (for CLI flags, summaries and
+/// config files). Each enum below has one table of these: toString() and
+/// the parse functions are derived from it, and a CLI lists the choices by
+/// iterating it.
+template <class Enum>
+struct NamedValue {
+  Enum value;
+  const char* name;
+};
+
+/// The name of v in a table, or nullptr when the table lacks it.
+template <class Enum, std::size_t N>
+constexpr const char* nameIn(const std::array<NamedValue<Enum>, N>& table, Enum v) noexcept {
+  for (const NamedValue<Enum>& e : table)
+    if (e.value == v) return e.name;
+  return nullptr;
+}
+
+/// The enumerator named `name` (exact, case-sensitive match), or nullopt.
+template <class Enum, std::size_t N>
+constexpr std::optional<Enum> valueIn(const std::array<NamedValue<Enum>, N>& table,
+                                      std::string_view name) noexcept {
+  for (const NamedValue<Enum>& e : table)
+    if (name == e.name) return e.value;
+  return std::nullopt;
+}
+
+/// Which integrator advances the plant between samples.
 enum class Integrator : std::uint8_t {
   cvode,  ///< CVODE (variable order, variable step): the reference path (default)
   erk,    ///< ARKODE ERKStep with the Dormand-Prince 5(4) table: the fast path for sweeps
 };
+
+inline constexpr std::array<NamedValue<Integrator>, 2> kIntegratorNames{{
+    {Integrator::cvode, "cvode"},
+    {Integrator::erk, "erk"},
+}};
 
 /// CVODE's linear multistep method and nonlinear solver.
 enum class CvodeMethod : std::uint8_t {
   adams_functional,  ///< Adams-Moulton with fixed-point iteration (default: the plant is not stiff)
   bdf_newton,        ///< BDF with Newton iteration, dense direct solver, difference-quotient Jacobian
 };
+
+inline constexpr std::array<NamedValue<CvodeMethod>, 2> kCvodeMethodNames{{
+    {CvodeMethod::adams_functional, "adams_functional"},
+    {CvodeMethod::bdf_newton, "bdf_newton"},
+}};
 
 /// Model of the PIP friction fault.
 enum class FrictionModel : std::uint8_t {
@@ -37,6 +78,11 @@ enum class FrictionModel : std::uint8_t {
   /// events; stiff for small rate scales. For comparison with other codes.
   tanh,
 };
+
+inline constexpr std::array<NamedValue<FrictionModel>, 2> kFrictionModelNames{{
+    {FrictionModel::exact, "exact"},
+    {FrictionModel::tanh, "tanh"},
+}};
 
 /// The PIP friction fault (paper eq. (17), spec 3 and 7).
 struct FaultOptions {
@@ -65,42 +111,45 @@ struct PlantOptions {
   Params<double> params{};
   /// Integrator. Default CVODE (the reference path).
   Integrator integrator = Integrator::cvode;
-  /// CVODE method. Default Adams with functional iteration: on the paper
-  /// scenario at rtol 1e-8 it needs 25 steps per sample against 39 for
-  /// BDF/Newton, at about 60% of BDF's cost (the plant is not stiff).
+  /// CVODE method. Default Adams with functional iteration: the plant is
+  /// not stiff, so Adams takes fewer and cheaper steps than BDF/Newton
+  /// (figures: docs/performance.md, "Integrator settings: why the defaults").
   CvodeMethod cvode_method = CvodeMethod::adams_functional;
-  /// Relative tolerance. Default 1e-8: on the paper scenario CVODE
-  /// Adams then stays within 1.2e-9 rad of a run at rtol 1e-12 (ERK
-  /// within 1.3e-10 rad; ERK at 1e-7 within 1.4e-9 rad at 2/3 the cost).
+  /// Relative tolerance. Default 1e-8: on the paper scenario both
+  /// integrators then stay near 1e-9 rad of a run at rtol 1e-12 or closer
+  /// (figures: docs/performance.md, "Integrator settings: why the defaults").
   double rtol = 1e-8;
   /// Absolute tolerance on every state component (rad, rad/s; J for the
-  /// energy-accounting states). Default 1e-9 (rates are of order 1 rad/s,
-  /// so it rarely binds; 1e-11 costs 3% more steps for no accuracy).
+  /// energy-accounting states). Default 1e-9: rates are of order 1 rad/s,
+  /// so it rarely binds, and a tighter one buys steps, not accuracy
+  /// (docs/performance.md, "Integrator settings: why the defaults").
   double atol = 1e-9;
   /// Limit of internal steps per sample interval before the integrator
   /// gives up (SimulationError, CV_TOO_MUCH_WORK / ARK_TOO_MUCH_WORK).
-  /// Default 5000 (a sample normally needs 5 to 30).
+  /// Default 5000, far above what a sample of the paper scenario needs, so
+  /// that only a runaway integration hits it.
   long max_steps_per_sample = 5000;
   /// ERK: start each sample with the previous sample's last step size as
-  /// the initial step (instead of ARKODE's estimate). Default true: 9.4
-  /// instead of 13.8 steps per sample at rtol 1e-8.
+  /// the initial step (instead of ARKODE's estimate). Default true: it
+  /// saves steps per sample (docs/performance.md, "Integrator settings: why
+  /// the defaults").
   bool erk_step_hint = true;
   /// ERK only: take N fixed, equal Dormand-Prince steps per sample
   /// interval instead of adaptive ones (a segment cut short by a stick/slip
   /// event or the fault's onset gets ceil(N * length / dt) equal steps, so
   /// every step ends exactly on the sample). 0 (default): adaptive, with
   /// rtol and atol. There is no error control with N > 0: choose N by
-  /// comparing with an adaptive run. On the paper scenario at 1 kHz, N = 7
-  /// stays within 6.6e-10 rad of a run at rtol 1e-12 at 0.56-0.68x the CPU time
-  /// of adaptive ERK at rtol 1e-8, N = 8 within 3.1e-10 rad at 0.70x
-  /// (docs/performance.md); the fast viscous mode (about -3600 1/s) bounds
-  /// the useful N from below (N = 2: 2e-6 rad, N = 1: unstable in effect).
+  /// comparing with an adaptive run. The fast viscous mode (about -3600
+  /// 1/s) bounds the useful N from below: too few steps per sample leave
+  /// the explicit method's stability region (accuracy and cost against N:
+  /// docs/performance.md, "Integrator settings: why the defaults").
   /// Root finding still locates the stick/slip events. At most
   /// kMaxErkFixedStepsPerSample.
   int erk_fixed_steps_per_sample = 0;
-  /// CVODE: the same hint. Default false: CVODE restarts at order 1, and
-  /// the hint raised nonlinear failures (2 to 1231) and right-hand sides
-  /// per sample (46 to 54) on the paper scenario.
+  /// CVODE: the same hint. Default false: CVODE restarts at order 1, and a
+  /// step sized for the end of the previous sample's higher order is too
+  /// long for order 1, so the hint costs nonlinear failures and right-hand
+  /// sides (docs/performance.md, "Integrator settings: why the defaults").
   bool cvode_step_hint = false;
   /// Integrate the work of the input, the viscous friction and the fault
   /// as three extra states (energy(); for energy-balance checks). Default
@@ -144,6 +193,12 @@ enum class PipPhase : std::uint8_t {
   sliding,   ///< fault on, th2' != 0 (or tanh model)
   stuck,     ///< fault on, th2' exactly 0, holding torque within mu
 };
+
+inline constexpr std::array<NamedValue<PipPhase>, 3> kPipPhaseNames{{
+    {PipPhase::no_fault, "no_fault"},
+    {PipPhase::sliding, "sliding"},
+    {PipPhase::stuck, "stuck"},
+}};
 
 /// The simulated finger. Between samples the input u is held constant
 /// (spec 5) and the integrator is restarted at every sample, so a jump of
@@ -199,11 +254,18 @@ class Plant {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Short stable names: "cvode"/"erk", "adams_functional"/"bdf_newton",
-/// "exact"/"tanh" (for CLI flags, summaries and config files).
+/// The name of each enumerator in its table (kIntegratorNames, ...);
+/// "unknown" for a value that is no enumerator.
 const char* toString(Integrator v) noexcept;
 const char* toString(CvodeMethod v) noexcept;
 const char* toString(FrictionModel v) noexcept;
 const char* toString(PipPhase v) noexcept;
+
+/// The enumerator of that name in its table, or nullopt for any other text
+/// (exact, case-sensitive match: the inverse of toString()).
+std::optional<Integrator> parseIntegrator(std::string_view name) noexcept;
+std::optional<CvodeMethod> parseCvodeMethod(std::string_view name) noexcept;
+std::optional<FrictionModel> parseFrictionModel(std::string_view name) noexcept;
+std::optional<PipPhase> parsePipPhase(std::string_view name) noexcept;
 
 }  // namespace fingersmc::sim
