@@ -26,6 +26,25 @@ const char* nameOrUnknown(const std::array<NamedValue<Enum>, N>& table, Enum v) 
   return name != nullptr ? name : "unknown";
 }
 
+/// Every entry named (non-empty), and no value or name twice: a table
+/// that fails this would make toString() or parse...() ambiguous.
+template <class Enum, std::size_t N>
+constexpr bool wellFormed(const std::array<NamedValue<Enum>, N>& table) noexcept {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (table[i].name == nullptr || table[i].name[0] == '\0') return false;
+    for (std::size_t j = i + 1; j < N; ++j) {
+      if (table[j].name == nullptr || table[i].value == table[j].value ||
+          std::string_view(table[i].name) == table[j].name)
+        return false;
+    }
+  }
+  return true;
+}
+static_assert(wellFormed(kIntegratorNames), "kIntegratorNames: an entry unnamed or given twice");
+static_assert(wellFormed(kCvodeMethodNames), "kCvodeMethodNames: an entry unnamed or given twice");
+static_assert(wellFormed(kFrictionModelNames), "kFrictionModelNames: an entry unnamed or given twice");
+static_assert(wellFormed(kPipPhaseNames), "kPipPhaseNames: an entry unnamed or given twice");
+
 }  // namespace
 
 const char* toString(Integrator v) noexcept { return nameOrUnknown(kIntegratorNames, v); }
