@@ -6,8 +6,16 @@
 // steppers adapt these functions to their integrator's callbacks.
 #pragma once
 
+#include <cmath>
+
 #include "fingersmc/dynamics.hpp"
 #include "fingersmc/sim/plant.hpp"
+
+#if defined(__GNUC__)
+#define FINGERSMC_SIM_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define FINGERSMC_SIM_ALWAYS_INLINE inline
+#endif
 
 namespace fingersmc::sim::detail {
 
@@ -69,5 +77,95 @@ struct PlantDynamics {
   /// or -mu).
   void roots(const double* y, double* g) const noexcept;
 };
+
+// The functions the integrators call at every stage are inline, and the
+// right-hand side and the root functions are forced into the steppers'
+// callbacks: a call through one more function per stage is a measurable
+// part of a right-hand side this small.
+
+inline double PlantDynamics::holdingTorque(const JointVector<double>& theta, const JointVector<double>& omega,
+                                           const JointVector<double>& input) const noexcept {
+  JointVector<double> w = omega;
+  w(1) = 0.0;
+  const Trig<double> tr(theta);
+  const JointVector<double> h = input - coriolisVector(model, tr, w) - gravityVector(model, tr);
+  const Ldlt3<double> L(massMatrix(model, tr));
+  const JointVector<double> a = L.solve(h);
+  const JointVector<double> minv_col = L.solve(JointVector<double>::Unit(1));
+  return -a(1) / minv_col(1);
+}
+
+inline double PlantDynamics::faultTorqueIn(PipPhase ph, double sign, const JointVector<double>& theta,
+                                           const JointVector<double>& omega,
+                                           const JointVector<double>& input) const noexcept {
+  switch (ph) {
+    case PipPhase::no_fault:
+      return 0.0;
+    case PipPhase::stuck:
+      return holdingTorque(theta, omega, input);
+    case PipPhase::sliding:
+      switch (fault.model) {
+        case FrictionModel::tanh:
+          return -fault.mu_Nm * std::tanh(omega(1) / fault.tanh_rate_scale_rad_s);
+        case FrictionModel::exact:
+          return -fault.mu_Nm * sign;
+      }
+  }
+  return 0.0;
+}
+
+FINGERSMC_SIM_ALWAYS_INLINE int PlantDynamics::rhs(const double* y, double* dd) const noexcept {
+  const JointVector<double> theta(y[0], y[1], y[2]);
+  JointVector<double> omega(y[3], y[4], y[5]);
+  const bool stuck = phase == PipPhase::stuck;
+  if (stuck) omega(1) = 0.0;
+  const Trig<double> tr(theta);
+  const JointVector<double> h =
+      u - coriolisVector(model, tr, omega) - gravityVector(model, tr);  // paper eq. (1)
+  const Ldlt3<double> L(massMatrix(model, tr));
+  JointVector<double> acc;
+  double tau2 = 0.0;
+  if (stuck) {
+    // Constrained: th2'' = 0 with the holding torque f (spec 3).
+    const JointVector<double> a = L.solve(h);
+    const JointVector<double> col = L.solve(JointVector<double>::Unit(1));
+    tau2 = -a(1) / col(1);
+    acc = a + tau2 * col;
+    acc(1) = 0.0;
+  } else {
+    tau2 = faultTorqueIn(phase, slide_sign, theta, omega, u);
+    JointVector<double> rhs_h = h;
+    rhs_h(1) += tau2;
+    acc = L.solve(rhs_h);
+  }
+  dd[0] = omega(0);
+  dd[1] = omega(1);
+  dd[2] = omega(2);
+  dd[3] = acc(0);
+  dd[4] = acc(1);
+  dd[5] = acc(2);
+  if (n > kStates) {
+    dd[6] = u.dot(omega);                                               // input power
+    dd[7] = omega.dot(model.params().viscous_Nms.cwiseProduct(omega));  // viscous loss
+    dd[8] = tau2 * omega(1);                                            // fault power
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(dd[i])) return 1;
+  }
+  return 0;
+}
+
+FINGERSMC_SIM_ALWAYS_INLINE void PlantDynamics::roots(const double* y, double* g) const noexcept {
+  if (phase == PipPhase::stuck) {
+    const JointVector<double> theta(y[0], y[1], y[2]);
+    const JointVector<double> omega(y[3], 0.0, y[5]);
+    const double f = holdingTorque(theta, omega, u);
+    g[0] = fault.mu_Nm - f;
+    g[1] = fault.mu_Nm + f;
+  } else {
+    g[0] = y[4];
+    g[1] = 1.0;
+  }
+}
 
 }  // namespace fingersmc::sim::detail
