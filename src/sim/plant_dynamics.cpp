@@ -16,9 +16,12 @@ void PlantDynamics::classify(double time, const JointState<double>& x, const Joi
     ph = PipPhase::no_fault;
     return;
   }
-  if (fault.model == FrictionModel::tanh) {
-    ph = PipPhase::sliding;  // the regularized friction never sticks
-    return;
+  switch (fault.model) {
+    case FrictionModel::tanh:
+      ph = PipPhase::sliding;  // the regularized friction never sticks
+      return;
+    case FrictionModel::exact:
+      break;
   }
   const double mu = fault.mu_Nm;
   if (ph != PipPhase::stuck && x.omega(1) != 0.0) {
@@ -37,7 +40,13 @@ void PlantDynamics::classify(double time, const JointState<double>& x, const Joi
 
 RootSetup PlantDynamics::rootSetup() const noexcept {
   RootSetup r;
-  if (phase == PipPhase::no_fault || fault.model != FrictionModel::exact) return r;
+  switch (fault.model) {
+    case FrictionModel::tanh:
+      return r;  // smooth: no events
+    case FrictionModel::exact:
+      break;
+  }
+  if (phase == PipPhase::no_fault) return r;
   r.count = kRoots;
   if (phase == PipPhase::sliding) {
     r.direction[0] = slide_sign > 0.0 ? -1 : 1;  // th2' falling to 0 from its sign
