@@ -5,6 +5,11 @@ if(TARGET fingersmc::sim)
     LIBS fingersmc::sim fingersmc::io
     DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LABELS sim)
+  fingersmc_add_test(test_plant_names
+    SOURCES test_plant_names.cpp
+    LIBS fingersmc::sim fingersmc::io
+    DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LABELS sim)
   fingersmc_add_test(test_scenario
     SOURCES test_scenario.cpp
     LIBS fingersmc::sim fingersmc::io
