@@ -10,6 +10,11 @@ if(TARGET fingersmc::sim)
     LIBS fingersmc::sim fingersmc::io
     DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LABELS sim)
+  fingersmc_add_test(test_plant_rk
+    SOURCES test_plant_rk.cpp
+    LIBS fingersmc::sim fingersmc::io
+    DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LABELS sim)
   fingersmc_add_test(test_scenario
     SOURCES test_scenario.cpp
     LIBS fingersmc::sim fingersmc::io

@@ -85,6 +85,14 @@ ValidationReport PlantOptions::validate(const PlantOptions& o) {
   if (o.erk_fixed_steps_per_sample > 0 && o.integrator != Integrator::erk)
     r.add("erk_fixed_steps_per_sample", -1, "applies to the erk integrator only",
           static_cast<double>(o.erk_fixed_steps_per_sample));
+  if (o.rk_steps_per_sample < 1 || o.rk_steps_per_sample > kMaxErkFixedStepsPerSample)
+    r.add("rk_steps_per_sample", -1, "must be between 1 and 100000",
+          static_cast<double>(o.rk_steps_per_sample));
+  // Only where it is used: the default of 8 must not make a small
+  // max_steps_per_sample of another integrator invalid.
+  if (o.integrator == Integrator::rk_fixed && o.rk_steps_per_sample > o.max_steps_per_sample)
+    r.add("rk_steps_per_sample", -1, "must not exceed max_steps_per_sample",
+          static_cast<double>(o.rk_steps_per_sample));
   if (!std::isfinite(o.fault.mu_Nm) || o.fault.mu_Nm < 0.0)
     r.add("fault.mu_Nm", -1, "must be finite and not negative", o.fault.mu_Nm);
   if (!std::isfinite(o.fault.time_s)) r.add("fault.time_s", -1, "must be finite", o.fault.time_s);
@@ -120,6 +128,7 @@ struct Plant::Impl {
   double step_hint = 0.0;  // last step of the previous segment; 0: none since reset()
   double dt_sample = 0.0;  // length of the current sample interval
   SolverStats stats{};
+  double last_event_t = std::numeric_limits<double>::quiet_NaN();
 
   explicit Impl(const PlantOptions& o) : opt(o), dyn(o) {
     try {
@@ -255,6 +264,7 @@ struct Plant::Impl {
         break;
       }
       t = tret;
+      last_event_t = t;
       storeY();
       handleRoot();
       if (++events > kMaxEventsPerSample) {
@@ -330,6 +340,7 @@ struct Plant::Impl {
     dyn.slide_sign = 1.0;
     step_hint = 0.0;
     stats = SolverStats{};
+    last_event_t = std::numeric_limits<double>::quiet_NaN();
     stepper->clear();
   }
 };
@@ -359,6 +370,7 @@ double Plant::faultTorque(const JointVector<double>& u) const noexcept {
   m.dyn.classify(m.t, m.state, u, ph, sign);
   return m.dyn.faultTorqueIn(ph, sign, m.state.theta, m.state.omega, u);
 }
+double Plant::lastEventTime() const noexcept { return impl_->last_event_t; }
 bool Plant::stuck() const noexcept { return impl_->dyn.phase == PipPhase::stuck; }
 PipPhase Plant::phase() const noexcept { return impl_->dyn.phase; }
 const SolverStats& Plant::stats() const noexcept { return impl_->stats; }

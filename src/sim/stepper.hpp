@@ -95,9 +95,10 @@ class Stepper {
 std::unique_ptr<Stepper> makeStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 
 /// The implementations, one per file (cvode_stepper.cpp, erk_stepper.cpp,
-/// erk_fixed_stepper.cpp); only makeStepper() calls them.
+/// erk_fixed_stepper.cpp, rk_fixed_stepper.cpp); only makeStepper() calls them.
 std::unique_ptr<Stepper> makeCvodeStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 std::unique_ptr<Stepper> makeAdaptiveErkStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 std::unique_ptr<Stepper> makeFixedErkStepper(const PlantOptions& o, const PlantDynamics& dynamics);
+std::unique_ptr<Stepper> makeRkFixedStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 
 }  // namespace fingersmc::sim::detail

@@ -50,11 +50,16 @@ constexpr std::optional<Enum> valueIn(const std::array<NamedValue<Enum>, N>& tab
 enum class Integrator : std::uint8_t {
   cvode,  ///< CVODE (variable order, variable step): the reference path (default)
   erk,    ///< ARKODE ERKStep with the Dormand-Prince 5(4) table: the fast path for sweeps
+  /// The same Dormand-Prince table stepped by fingersmc itself on a
+  /// fixed-size state, PlantOptions::rk_steps_per_sample equal steps per
+  /// sample (no error control), events located on the discrete solution.
+  rk_fixed,
 };
 
-inline constexpr std::array<NamedValue<Integrator>, 2> kIntegratorNames{{
+inline constexpr std::array<NamedValue<Integrator>, 3> kIntegratorNames{{
     {Integrator::cvode, "cvode"},
     {Integrator::erk, "erk"},
+    {Integrator::rk_fixed, "rk"},
 }};
 
 /// CVODE's linear multistep method and nonlinear solver.
@@ -146,6 +151,12 @@ struct PlantOptions {
   /// Root finding still locates the stick/slip events. At most
   /// kMaxErkFixedStepsPerSample.
   int erk_fixed_steps_per_sample = 0;
+  /// rk_fixed only: equal Dormand-Prince steps per sample interval, 1 to
+  /// kMaxErkFixedStepsPerSample (a segment cut short by an event or the
+  /// fault's onset gets ceil(N * length / dt) of them). No error control:
+  /// as for erk_fixed_steps_per_sample, choose N by comparing with a tight
+  /// adaptive run. Default 8.
+  int rk_steps_per_sample = 8;
   /// CVODE: the same hint. Default false: CVODE restarts at order 1, and a
   /// step sized for the end of the previous sample's higher order is too
   /// long for order 1, so the hint costs nonlinear failures and right-hand
@@ -240,6 +251,9 @@ class Plant {
   /// (a stuck joint may break away under the new u). This is the value a
   /// trace row k pairs with u_k.
   double faultTorque(const JointVector<double>& u) const noexcept;
+  /// Time of the last stick/slip event located inside a sample interval
+  /// by root finding [s]; NaN if there was none since reset().
+  double lastEventTime() const noexcept;
   /// True while the PIP is stuck.
   bool stuck() const noexcept;
   /// Phase of the PIP now.

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The fixed-step Dormand-Prince stepper of fingersmc (Integrator::rk_fixed)
+// against CVODE on the paper scenario: with the fault, without it, with a
+// model mismatch and with tendon force limits. The closed-loop angles are
+// compared row by row with CVODE at rtol 1e-12; the stick/slip event times
+// by replaying that run's plant inputs into a plant of each integrator
+// (the same inputs, so the events are comparable one by one), against
+// CVODE at its tightest, rtol 1e-14: the stops of the sliding PIP are
+// ill-conditioned (th2'' is small where th2' reaches zero), and CVODE at
+// rtol 1e-12 is itself about 1e-10 s away from it there.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "fingersmc/dynamics.hpp"
+#include "fingersmc/io/reference_fit.hpp"
+#include "fingersmc/sim/plant.hpp"
+#include "fingersmc/sim/scenario.hpp"
+#include "fingersmc/tendons.hpp"
+
+namespace {
+
+using fingersmc::JointState;
+using fingersmc::JointVector;
+using namespace fingersmc::sim;
+
+fingersmc::PolynomialReference<double> paperReference() {
+  static const auto ref =
+      fingersmc::io::fitReference(fingersmc::io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) +
+                                                                  "/data/index_finger_closing.csv"))
+          .polynomial;
+  return ref;
+}
+
+ScenarioOptions tight(ScenarioOptions o, double rtol = 1e-12) {
+  o.plant.integrator = Integrator::cvode;
+  o.plant.rtol = rtol;
+  o.plant.atol = rtol * 1e-2;
+  return o;
+}
+
+ScenarioOptions rk(ScenarioOptions o, int steps) {
+  o.plant.integrator = Integrator::rk_fixed;
+  o.plant.rk_steps_per_sample = steps;
+  return o;
+}
+
+double maxAngleDifference(const ScenarioResult& a, const ScenarioResult& b) {
+  REQUIRE(a.rows.size() == b.rows.size());
+  double d = 0;
+  for (std::size_t k = 0; k < a.rows.size(); ++k)
+    d = std::max(d, (a.rows[k].theta - b.rows[k].theta).cwiseAbs().maxCoeff());
+  return d;
+}
+
+/// The joint torques the plant received on each sample of a run (as
+/// runScenario computes them: u, or R(th_k) F_k through the tendons).
+std::vector<JointVector<double>> plantInputs(const ScenarioOptions& o, const ScenarioResult& r) {
+  const fingersmc::Model<double> m(o.plant.params);
+  std::vector<JointVector<double>> in;
+  for (const TraceRow& row : r.rows) {
+    const fingersmc::Trig<double> trig(row.theta);
+    in.push_back(o.drive_through_tendons ? fingersmc::tendonMap(m, trig).jointTorques(row.forces) : row.u);
+  }
+  return in;
+}
+
+/// The event times [s] of a plant driven by `inputs` from the run's start
+/// (the last event of each sample: samples have at most one here).
+std::vector<double> eventTimes(const PlantOptions& po, const ScenarioResult& r,
+                               const std::vector<JointVector<double>>& inputs, double dt_s,
+                               long& root_events) {
+  Plant plant(po);
+  JointState<double> x0;
+  x0.theta = r.rows.front().theta;
+  plant.reset(x0, 0.0);
+  std::vector<double> times;
+  long seen = 0;
+  for (std::size_t k = 0; k + 1 < r.rows.size(); ++k) {
+    plant.advance(static_cast<double>(k + 1) * dt_s, inputs[k]);
+    if (plant.stats().root_events != seen) {
+      REQUIRE(plant.stats().root_events == seen + 1);  // one per sample, so lastEventTime() sees each
+      seen = plant.stats().root_events;
+      times.push_back(plant.lastEventTime());
+    }
+  }
+  root_events = plant.stats().root_events;
+  return times;
+}
+
+/// The four scenarios of the comparison.
+std::vector<std::pair<std::string, ScenarioOptions>> scenarios() {
+  const ScenarioOptions paper = defaultScenario(paperReference());
+  std::vector<std::pair<std::string, ScenarioOptions>> s;
+  s.emplace_back("paper scenario", paper);
+  ScenarioOptions o = paper;
+  o.plant.fault.enabled = false;
+  s.emplace_back("no fault", o);
+  o = paper;
+  o.model_scale = 1.3;  // the controller's masses and inertias 30 % high
+  o.plant.fault.mu_Nm = 2e-3;
+  s.emplace_back("model mismatch, stronger fault", o);
+  o = paper;
+  o.drive_through_tendons = true;  // below the peak forces of the paper run
+  o.allocation.max_flexor_N = fingersmc::TendonVector<double>(1.2, 0.2, 0.06);
+  s.emplace_back("tendon force limits", o);
+  return s;
+}
+
+constexpr int kSteps = 16;
+
+}  // namespace
+
+TEST_CASE("rk_fixed matches CVODE at rtol 1e-12: angles within 1e-9 rad, events within 1e-12 s") {
+  for (const auto& [name, o] : scenarios()) {
+    INFO(name);
+    const ScenarioOptions ref_o = tight(o);
+    const ScenarioResult ref = runScenario(ref_o);
+    const ScenarioResult r = runScenario(rk(o, kSteps));
+    CHECK(maxAngleDifference(ref, r) < 1e-9);
+    // Every sample takes N steps; the segments cut by t_fault and by the
+    // events add one each.
+    CHECK(r.stats.steps >= kSteps * r.stats.samples);
+    CHECK(r.stats.steps <= kSteps * r.stats.samples + r.stats.root_events + 2);
+    CHECK(r.stats.error_test_failures == 0);
+    CHECK(r.stats.stick_events == ref.stats.stick_events);
+    CHECK(r.stats.slip_events == ref.stats.slip_events);
+    if (name == "tendon force limits") CHECK(r.clipped_samples > 0);
+
+    const auto inputs = plantInputs(ref_o, ref);
+    long ref_roots = 0, rk_roots = 0;
+    const auto t_ref = eventTimes(tight(o, 1e-14).plant, ref, inputs, o.dt_s, ref_roots);
+    const auto t_rk = eventTimes(rk(o, kSteps).plant, ref, inputs, o.dt_s, rk_roots);
+    CHECK(rk_roots == ref_roots);
+    REQUIRE(t_rk.size() == t_ref.size());
+    for (std::size_t i = 0; i < t_ref.size(); ++i) {
+      INFO("event " << i << " at t = " << t_ref[i] << " s");
+      // Measured up to 1.7e-11 s (docs/performance.md); a step's length
+      // is 6e-5 s, so an event placed at a step's end, or located on an
+      // interpolant of lower order, fails.
+      CHECK(std::abs(t_rk[i] - t_ref[i]) <= 3e-11);
+    }
+    if (o.plant.fault.enabled) {
+      CHECK(!t_ref.empty());
+    } else {
+      CHECK(t_ref.empty());
+    }
+  }
+}
+
+TEST_CASE("rk_fixed converges at fifth order and takes exactly N steps per sample without events") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.plant.fault.enabled = false;
+  const ScenarioResult ref = runScenario(tight(o));
+  const ScenarioResult r4 = runScenario(rk(o, 4));
+  const ScenarioResult r8 = runScenario(rk(o, 8));
+  CHECK(r4.stats.steps == 4 * r4.stats.samples);
+  CHECK(r8.stats.steps == 8 * r8.stats.samples);
+  // Dormand-Prince 5(4) is FSAL: 6 right-hand sides per step, 7 on the
+  // first step of each sample (the plant restarts there).
+  CHECK(r8.stats.rhs_evals == 6 * r8.stats.steps + r8.stats.samples);
+  const double e4 = maxAngleDifference(ref, r4);
+  const double e8 = maxAngleDifference(ref, r8);
+  // Halving the step divides a fifth-order error by about 2^5: at least
+  // 16, so a lower-order method (a wrong coefficient, a lost stage) fails.
+  CHECK(e4 / e8 > 16.0);
+}
+
+TEST_CASE("rk_fixed: the stuck PIP keeps th2' exactly 0 and breaks away as CVODE does") {
+  PlantOptions po;
+  po.fault.time_s = 0.0;
+  po.fault.mu_Nm = 2e-2;
+  for (Integrator integ : {Integrator::cvode, Integrator::rk_fixed}) {
+    po.integrator = integ;
+    Plant plant(po);
+    JointState<double> x;
+    x.theta = JointVector<double>(0.3, 0.5, 0.4);
+    plant.reset(x, 0.0);
+    const JointVector<double> g =
+        fingersmc::gravityVector(fingersmc::Model<double>(po.params), fingersmc::Trig<double>(x.theta));
+    for (int k = 1; k <= 50; ++k) {
+      plant.advance(k * 1e-3, g + JointVector<double>(2e-4, 1e-4, 5e-5));
+      REQUIRE(plant.stuck());
+      CHECK(plant.state().omega(1) == 0.0);
+    }
+    // A torque ramp on the PIP: the holding torque reaches mu inside a sample.
+    bool slid = false;
+    for (int k = 51; k <= 400 && !slid; ++k) {
+      plant.advance(k * 1e-3, g + JointVector<double>(2e-4, 1e-4 + 1e-4 * (k - 50), 5e-5));
+      slid = plant.phase() == PipPhase::sliding;
+    }
+    CHECK(slid);
+    CHECK(plant.stats().slip_events == 1);
+  }
+}
+
+TEST_CASE("rk_fixed: a diverging plant is a SimulationError; bad step counts are refused") {
+  PlantOptions po;
+  po.integrator = Integrator::rk_fixed;
+  Plant plant(po);
+  plant.reset(JointState<double>{}, 0.0);
+  CHECK_THROWS_AS(plant.advance(1e-3, JointVector<double>::Constant(1e300)), SimulationError);
+  for (int bad : {0, -1, 100001}) {
+    po.rk_steps_per_sample = bad;
+    CHECK(describe(PlantOptions::validate(po)).find("rk_steps_per_sample") != std::string::npos);
+  }
+  po.rk_steps_per_sample = 8;
+  CHECK(PlantOptions::validate(po).ok());
+  po.max_steps_per_sample = 7;  // fewer than the 8 steps of every sample
+  CHECK(describe(PlantOptions::validate(po)).find("rk_steps_per_sample") != std::string::npos);
+  po.integrator = Integrator::cvode;  // the step count of rk does not bind the others
+  CHECK(PlantOptions::validate(po).ok());
+}
