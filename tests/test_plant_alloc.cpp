@@ -35,9 +35,9 @@ using namespace fingersmc;
 using namespace fingersmc::sim;
 
 TEST_CASE("Plant::advance allocates nothing per sample, sliding, stuck or fault-free") {
-  for (Integrator integ : {Integrator::cvode, Integrator::erk}) {
+  for (Integrator integ : {Integrator::cvode, Integrator::erk, Integrator::rk_fixed}) {
     for (CvodeMethod method : {CvodeMethod::adams_functional, CvodeMethod::bdf_newton}) {
-      if (integ == Integrator::erk && method == CvodeMethod::bdf_newton) continue;
+      if (integ != Integrator::cvode && method == CvodeMethod::bdf_newton) continue;
       PlantOptions po;
       po.integrator = integ;
       po.cvode_method = method;

@@ -136,9 +136,9 @@ TEST_CASE("rk_fixed matches CVODE at rtol 1e-12: angles within 1e-9 rad, events 
     REQUIRE(t_rk.size() == t_ref.size());
     for (std::size_t i = 0; i < t_ref.size(); ++i) {
       INFO("event " << i << " at t = " << t_ref[i] << " s");
-      // Measured up to 1.7e-11 s (docs/performance.md); a step's length
-      // is 6e-5 s, so an event placed at a step's end, or located on an
-      // interpolant of lower order, fails.
+      // The stops' conditioning sets this bound, not the method
+      // (docs/performance.md, "Integrator settings: why the defaults"); a
+      // step is 6e-5 s long, so an event placed at a step's end fails.
       CHECK(std::abs(t_rk[i] - t_ref[i]) <= 3e-11);
     }
     if (o.plant.fault.enabled) {
