@@ -3,7 +3,7 @@
 // and the stick-slip rules of spec 3. The sampled input is held constant;
 // the integrator is restarted at every sample, at t_fault and at every
 // stick/slip event, so no discontinuity is ever stepped over. The
-// equations are in plant_dynamics.cpp, the integrators behind the Stepper
+// equations are in plant_dynamics.hpp, the integrators behind the Stepper
 // interface (stepper.hpp); this file decides the segments and the events.
 #include "fingersmc/sim/plant.hpp"
 

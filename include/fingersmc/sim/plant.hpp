@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The simulated finger (host only): paper eq. (1) integrated by SUNDIALS
-// CVODE or ARKODE between control samples, with the PIP Coulomb friction
+// The simulated finger (host only): paper eq. (1) integrated between
+// control samples by SUNDIALS CVODE or ARKODE, or by a fixed-step
+// Runge-Kutta loop of fingersmc's own, with the PIP Coulomb friction
 // fault of paper eq. (17) and real stick-slip (spec 3). SUNDIALS stays
 // behind a pimpl: no SUNDIALS type appears in this header.
 #pragma once
@@ -107,7 +108,8 @@ struct FaultOptions {
   double tanh_rate_scale_rad_s = 0.01;
 };
 
-/// The largest PlantOptions::erk_fixed_steps_per_sample accepted.
+/// The largest PlantOptions::erk_fixed_steps_per_sample (and
+/// rk_steps_per_sample) accepted.
 inline constexpr int kMaxErkFixedStepsPerSample = 100000;
 
 /// Options of the plant simulator.
