@@ -112,7 +112,8 @@ constexpr int kSteps = 16;
 
 }  // namespace
 
-TEST_CASE("rk_fixed matches CVODE at rtol 1e-12: angles within 1e-9 rad, events within 1e-12 s") {
+TEST_CASE(
+    "rk_fixed matches CVODE: angles within 1e-9 rad of rtol 1e-12, events within 3e-11 s of rtol 1e-14") {
   for (const auto& [name, o] : scenarios()) {
     INFO(name);
     const ScenarioOptions ref_o = tight(o);
