@@ -1,4 +1,4 @@
-# Reliability (issue 5): bad input through the real CLI, the sanitizer
+# Reliability: bad input through the real CLI, the sanitizer
 # build, libFuzzer targets, the sweep and the fault flag end to end.
 set(FINGERSMC_RELIABILITY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
 
@@ -50,8 +50,8 @@ if(FINGERSMC_FUZZ)
   endif()
 endif()
 
-# The bounded fuzz run of CI: each target for 30 s (issue 5: "a minute or
-# two"), from the seed corpus in tests/reliability/corpus/.
+# The bounded fuzz run of CI: each target for 30 s, so that the two targets
+# take about a minute of a CI run, from the seed corpus in tests/reliability/corpus/.
 find_program(FINGERSMC_CLANGXX NAMES clang++-14 clang++)
 find_program(FINGERSMC_CLANG NAMES clang-14 clang)
 if(FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_FUZZ)
@@ -89,6 +89,17 @@ if(TARGET finger_sweep AND TARGET finger_sim AND FINGERSMC_SYSTEM_PYTHON3)
       --finger-sweep $<TARGET_FILE:finger_sweep> --finger-sim $<TARGET_FILE:finger_sim>
       --scratch ${CMAKE_CURRENT_BINARY_DIR}/sweep_scratch)
   set_tests_properties(sweep_properties PROPERTIES LABELS "reliability;sweep" TIMEOUT 600)
+endif()
+
+# Interruption (SIGKILL at seeded points, SIGINT, SIGTERM, damaged journals),
+# --resume and --shard with merge, each compared byte for byte with an
+# uninterrupted sweep.
+if(TARGET finger_sweep AND FINGERSMC_SYSTEM_PYTHON3)
+  add_test(NAME sweep_resume
+    COMMAND ${FINGERSMC_SYSTEM_PYTHON3} ${FINGERSMC_RELIABILITY_DIR}/sweep_resume.py
+      --finger-sweep $<TARGET_FILE:finger_sweep>
+      --scratch ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume_scratch)
+  set_tests_properties(sweep_resume PROPERTIES LABELS "reliability;sweep" TIMEOUT 600)
 endif()
 
 # ---- library error messages stay one short printable line -------------------

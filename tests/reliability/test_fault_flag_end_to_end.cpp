@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The controller's fault flag end to end through the simulator (issue 5):
+// The controller's fault flag end to end through the simulator:
 // a non-finite or absurd measurement in the closed loop raises the flag,
 // the torque sent to the plant stays finite (the last good one is held),
 // and the loop recovers when the measurements are good again.
@@ -99,6 +99,10 @@ TEST_CASE(
   // Noise of 1e308 rad: each measured angle is beyond 2 pi (absurd) or
   // overflows to +-inf (non-finite) -- both must fault.
   o.measurement.angle_noise_std_rad = 1e308;
+  // Every sample faults; the run must go on to show that the plant is never
+  // driven by a non-finite torque (the stop after too many faults is
+  // tested with the divergence bounds).
+  o.divergence.max_consecutive_faults = 0;
   REQUIRE(sim::ScenarioOptions::validate(o).ok());
   long rows = 0, non_finite = 0;
   const sim::ScenarioResult result = sim::runScenario(o, [&](const sim::TraceRow& r) {

@@ -6,29 +6,51 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
-#include "fingersmc/computed_torque.hpp"
-#include "fingersmc/model_sliding_mode.hpp"
-#include "fingersmc/pid.hpp"
+#include "fingersmc/controllers.hpp"
 #include "fingersmc/reference.hpp"
+#include "fingersmc/sim/divergence.hpp"
 #include "fingersmc/sim/measurement.hpp"
 #include "fingersmc/sim/plant.hpp"
-#include "fingersmc/sliding_mode.hpp"
 #include "fingersmc/tendons.hpp"
 
 namespace fingersmc::sim {
 
-/// The controller in the loop.
-enum class ControllerKind : std::uint8_t {
-  smc,        ///< the paper's sliding-mode controller (sliding_mode.hpp), default
-  smc_model,  ///< sliding mode with a model-based equivalent control (model_sliding_mode.hpp)
-  ctc,        ///< computed torque (computed_torque.hpp)
-  pid,        ///< independent-joint PID (pid.hpp)
+/// The options of any controller of the library (ControllerTypes in
+/// controllers.hpp): the one a scenario holds is the one it runs.
+template <class List>
+struct OptionsVariantOf;
+template <class... C>
+struct OptionsVariantOf<TypeList<C...>> {
+  using type = std::variant<typename C::Options...>;
+};
+using ControllerOptions = typename OptionsVariantOf<ControllerTypes<double>>::type;
+
+/// The command-line name of the controller whose options `o` holds
+/// ("smc", "smc-model", "ctc", "pid": ControllerTraits::kName).
+const char* controllerName(const ControllerOptions& o) noexcept;
+
+/// The default options of the controller named `name`, or nothing when no
+/// controller has that name.
+std::optional<ControllerOptions> controllerOptionsNamed(std::string_view name);
+
+/// The names of every controller, in ControllerTypes order.
+std::vector<std::string> controllerNames();
+
+/// The scalar type the controller computes in; the plant is always double.
+enum class ControllerScalar : std::uint8_t {
+  float64,  ///< double (default)
+  float32,  ///< float, as on a microcontroller's FPU: the measured state and the
+            ///< reference are rounded to float at every sample, the outputs widened back
 };
 
-/// "smc", "smc-model", "ctc", "pid" (the CLI's spelling).
-const char* toString(ControllerKind k) noexcept;
+/// "double" / "float", the command line's spelling.
+const char* toString(ControllerScalar s) noexcept;
 
 /// One closed-loop run.
 struct ScenarioOptions {
@@ -41,23 +63,19 @@ struct ScenarioOptions {
   double duration_s = 0.96;
   /// Sampling time [s]; it overrides the controllers' own dt_s. Default 1e-3.
   double dt_s = 1e-3;
-  /// Controller in the loop. Default the paper's SMC.
-  ControllerKind controller = ControllerKind::smc;
-  /// Options of the paper's SMC. For this and the three baselines below,
-  /// the runner replaces dt_s by the scenario's dt_s, the model by the
-  /// controller model (see controller_model_from_plant) and the
-  /// allocation by the scenario's allocation; only the selected
-  /// controller's options are used and validated.
-  SlidingModeController<double>::Options smc{};
-  /// Options of the model-based SMC (ControllerKind::smc_model).
-  ModelSlidingModeController<double>::Options smc_model{};
-  /// Options of computed torque (ControllerKind::ctc).
-  ComputedTorqueController<double>::Options ctc{};
-  /// Options of the PID (ControllerKind::pid).
-  PidController<double>::Options pid{};
+  /// The controller in the loop and its options: the options of one of
+  /// ControllerTypes (e.g. `PidController<double>::Options{}` selects the
+  /// PID). Default: the paper's SMC with its defaults. The runner replaces
+  /// their dt_s by the scenario's dt_s, the model by the controller model
+  /// (see controller_model_from_plant) and the allocation by the
+  /// scenario's allocation.
+  ControllerOptions controller{};
+  /// The controller's scalar type (its options are converted to it).
+  /// Default double.
+  ControllerScalar controller_scalar = ControllerScalar::float64;
   /// The controller's model is a copy of plant.params (spec 7: "controller
   /// model equal to the plant's") when true (default); when false, the
-  /// selected controller's own Options::model is used. Either way it is
+  /// controller's own Options::model is used. Either way it is
   /// then scaled by model_scale.
   bool controller_model_from_plant = true;
   /// K: the controller model's masses and inertias are multiplied by K
@@ -78,6 +96,8 @@ struct ScenarioOptions {
   bool drive_through_tendons = false;
   /// Sensor model between plant and controller. Default: perfect.
   MeasurementOptions measurement{};
+  /// When the run counts as diverged and stops (DivergenceError).
+  DivergenceOptions divergence{};
   /// Largest sample count accepted (a guard against a mistyped dt).
   /// Default 100 million.
   long max_samples = 100000000;
@@ -85,8 +105,8 @@ struct ScenarioOptions {
   /// Reports each bad field by name: "duration_s", "dt_s", "model_scale",
   /// "reference.order", ..., and the nested options prefixed ("plant.rtol",
   /// "plant.params.mass_kg", "smc.gamma_per_s", "allocation.pretension_N",
-  /// "measurement.angle_noise_std_rad"; the selected controller's under
-  /// "smc.", "smc_model.", "ctc." or "pid.").
+  /// "measurement.angle_noise_std_rad"; the controller's under its
+  /// ControllerTraits::kField: "smc.", "smc_model.", "ctc.", "pid.").
   static ValidationReport validate(const ScenarioOptions& o);
 };
 
@@ -106,8 +126,9 @@ struct TraceRow {
   JointVector<double> theta = JointVector<double>::Zero();      ///< th(t_k), true [rad]
   JointVector<double> omega = JointVector<double>::Zero();      ///< th'(t_k), true [rad/s]
   /// Sliding variable sigma_k = Lambda e + e' [rad/s] of the measured
-  /// state: the controller's own for smc and smc_model; for ctc and pid,
-  /// which have none, computed with smc.lambda_per_s for comparison.
+  /// state: the controller's own where it has one (smc, smc_model); for
+  /// the others, computed with the paper SMC's default slopes Lambda for
+  /// comparison.
   JointVector<double> sigma = JointVector<double>::Zero();
   JointVector<double> u = JointVector<double>::Zero();  ///< controller torque u_k [N m]
   /// The model-free or model-based part of u_k [N m]: smc: the filtered
@@ -134,14 +155,40 @@ struct ScenarioResult {
 using RowSink = std::function<void(const TraceRow&)>;
 
 /// Runs the loop and stores every row. Throws std::invalid_argument (the
-/// message names each bad field, see ScenarioOptions::validate) or
-/// SimulationError (integrator failure: flag, time, state).
+/// message names each bad field, see ScenarioOptions::validate),
+/// SimulationError (integrator failure: flag, time, state) or its subclass
+/// DivergenceError (the run left the bounds of options.divergence).
 ScenarioResult runScenario(const ScenarioOptions& options);
 
 /// Runs the loop and hands each row to `sink` instead of storing it
 /// (result.rows stays empty): for long runs and for writing as it goes.
-/// The sink may throw; the exception propagates.
+/// The sink may throw; the exception propagates. On a DivergenceError the
+/// sink has received every row up to the sample that diverged.
 ScenarioResult runScenario(const ScenarioOptions& options, const RowSink& sink);
+
+/// What a controller outside this process (firmware on a target, reached
+/// over a link) computed for one sample.
+struct ExternalStep {
+  JointVector<double> u = JointVector<double>::Zero();         ///< u_k [N m]
+  JointVector<double> sigma = JointVector<double>::Zero();     ///< its sigma_k (the trace's column)
+  JointVector<double> u_eq_hat = JointVector<double>::Zero();  ///< its u_eq_hat_k [N m]
+  TendonForces<double> forces{};                               ///< its allocated tendon forces [N]
+  bool fault = false;                                          ///< it rejected the measurement
+  bool clipped = false;                                        ///< a torque or force limit was active
+};
+
+/// Called once per sample k, in order, with the measured state and the
+/// reference at t_k; returns what the external controller computed. It
+/// may throw (a link failure ends the run; the exception propagates).
+using ExternalController = std::function<ExternalStep(long k, const JointState<double>& measured,
+                                                      const ReferenceSample<double>& ref)>;
+
+/// runScenario() with the controller outside: `external` replaces the
+/// controller that options.controller names (whose options then only
+/// describe it: validated, not run). Everything else, the plant, sensor,
+/// tendons, divergence bounds and rows, is as in runScenario().
+ScenarioResult runScenario(const ScenarioOptions& options, const RowSink& sink,
+                           const ExternalController& external);
 
 /// Tracking errors e = th_r - th in degrees and peak tendon forces.
 struct TrackingSummary {
