@@ -9,19 +9,15 @@
 #include <string>
 #include <string_view>
 
-#include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/sim/scenario.hpp"
+#include "support/paper_reference.hpp"
 
 namespace {
 
 using namespace fingersmc::sim;
 
-fingersmc::PolynomialReference<double> paperReference() {
-  const auto data =
-      fingersmc::io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv");
-  return fingersmc::io::fitReference(data).polynomial;
-}
+using fingersmc::test::paperReference;
 
 }  // namespace
 

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "fingersmc/dynamics.hpp"
-#include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/sim/scenario.hpp"
 #include "fingersmc/tendons.hpp"
+#include "support/paper_reference.hpp"
 
 namespace {
 
@@ -25,13 +25,7 @@ using fingersmc::JointState;
 using fingersmc::JointVector;
 using namespace fingersmc::sim;
 
-fingersmc::PolynomialReference<double> paperReference() {
-  static const auto ref =
-      fingersmc::io::fitReference(fingersmc::io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) +
-                                                                  "/data/index_finger_closing.csv"))
-          .polynomial;
-  return ref;
-}
+using fingersmc::test::paperReference;
 
 ScenarioOptions tight(ScenarioOptions o, double rtol = 1e-12) {
   o.plant.integrator = Integrator::cvode;
