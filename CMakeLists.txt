@@ -137,6 +137,13 @@ endif()
 set(FINGERSMC_EXPORT_TARGETS "")
 add_subdirectory(src)
 add_subdirectory(apps)
+# The Python package (pyproject.toml, python/): pip configures this project
+# with it ON and FINGERSMC_MASTER_PROJECT OFF, so that only the extension
+# module and what it links (core, io) are built.
+option(FINGERSMC_BUILD_PYTHON "Build the Python extension module fingersmc._core (nanobind; pip install .)" OFF)
+if(FINGERSMC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(FINGERSMC_BOARD)
   add_subdirectory(tests/embedded/firmware)
 endif()

@@ -15,6 +15,7 @@ host_packages=(
   libcli11-dev         # finger_sim's command line
   libbenchmark-dev     # Google Benchmark (not timed tests)
   python3 python3-matplotlib python3-numpy  # plots (Debian's /usr/bin/python3)
+  python3-venv python3-dev python3-pip  # venvs that build and test the Python package (scripts/python-*.sh)
   clang llvm libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
   clang-format         # the format_check test keeps the tree in .clang-format style
 )

@@ -23,6 +23,6 @@ endfunction()
 # Each area keeps its tests in its own file, so that work on one area does
 # not touch another's. The list is explicit: a missing file fails the
 # configure instead of dropping its tests silently.
-foreach(area IN ITEMS trig core controller reference c_api embedded sim cli packaging reliability format)
+foreach(area IN ITEMS trig core controller reference c_api embedded sim cli packaging reliability format python)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
 endforeach()
