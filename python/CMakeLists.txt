@@ -24,6 +24,10 @@ nanobind_add_module(fingersmc_python NB_STATIC
   src/bind_reference.cpp)
 set_target_properties(fingersmc_python PROPERTIES OUTPUT_NAME _core)
 target_link_libraries(fingersmc_python PRIVATE fingersmc::core fingersmc::io fingersmc_warnings)
+# nanobind's headers as system headers: our warnings (-Wconversion, as
+# errors with FINGERSMC_WARNINGS_AS_ERRORS) are for our code, and some of
+# nanobind's templates trip them once instantiated with our type casters.
+target_include_directories(fingersmc_python SYSTEM PRIVATE "${NB_DIR}/include")
 
 # The stubs are generated from the built module (nanobind.stubgen), so they
 # always match it; they ship in the wheel next to the module.

@@ -24,6 +24,20 @@ using InArray = nb::ndarray<const S, nb::c_contig, nb::device::cpu>;
 template <class S>
 using OutArray = nb::ndarray<nb::numpy, S>;
 
+/// An argument that accepts any array-like (a numpy array of any dtype, a
+/// list, a tuple, a number), converted by toArray(). It is an nb::handle
+/// with another name in the signatures and stubs: numpy.typing.ArrayLike.
+struct ArrayLike {
+  nb::handle h;
+  operator nb::handle() const { return h; }  // NOLINT: implicit by design
+};
+
+/// A returned numpy array of S; typed numpy.typing.NDArray[...] in the stubs.
+template <class S>
+struct NDArray {
+  nb::object o;
+};
+
 /// The numpy dtype name of S, for messages.
 template <class S>
 constexpr const char* dtypeName() {
@@ -111,8 +125,8 @@ JointVector<S> loadVector(const S* p) {
 /// one row of `prod(tail)` values. Every input must be a (3,) vector or an
 /// (N, 3) batch of the same N. An empty tail gives a float for a single input.
 template <class S, std::size_t K, class F>
-nb::object mapRows(const std::array<nb::handle, K>& handles, const std::array<const char*, K>& names,
-                   const std::vector<std::size_t>& tail, F f) {
+nb::object mapRowsAny(const std::array<nb::handle, K>& handles, const std::array<const char*, K>& names,
+                      const std::vector<std::size_t>& tail, F f) {
   std::array<Rows<S>, K> in;
   for (std::size_t k = 0; k < K; ++k) in[k] = toRows<S>(handles[k], names[k]);
   for (std::size_t k = 1; k < K; ++k) {
@@ -138,6 +152,13 @@ nb::object mapRows(const std::array<nb::handle, K>& handles, const std::array<co
   if (in[0].batch) shape.push_back(n);
   shape.insert(shape.end(), tail.begin(), tail.end());
   return ownArray<S>(std::move(out), shape);
+}
+
+/// mapRowsAny() for a non-empty tail: always an array.
+template <class S, std::size_t K, class F>
+NDArray<S> mapRows(const std::array<nb::handle, K>& handles, const std::array<const char*, K>& names,
+                   const std::vector<std::size_t>& tail, F f) {
+  return NDArray<S>{mapRowsAny<S, K>(handles, names, tail, f)};
 }
 
 /// A single fixed-size Eigen vector or matrix as a new numpy array.
@@ -174,3 +195,29 @@ Eigen::Matrix<S, N, 1> toFixedVector(nb::handle h, const std::string& name, bool
 }
 
 }  // namespace fingersmc::py
+
+namespace nanobind::detail {
+
+template <>
+struct type_caster<fingersmc::py::ArrayLike> {
+  NB_TYPE_CASTER(fingersmc::py::ArrayLike, const_name("numpy.typing.ArrayLike"))
+  bool from_python(handle src, uint8_t, cleanup_list*) noexcept {
+    value.h = src;
+    return true;
+  }
+  static handle from_cpp(const fingersmc::py::ArrayLike& v, rv_policy, cleanup_list*) noexcept {
+    return v.h.inc_ref();
+  }
+};
+
+template <class S>
+struct type_caster<fingersmc::py::NDArray<S>> {
+  NB_TYPE_CASTER(fingersmc::py::NDArray<S>, const_name<sizeof(S) == 4>("numpy.typing.NDArray[numpy.float32]",
+                                                                       "numpy.typing.NDArray[numpy.float64]"))
+  bool from_python(handle, uint8_t, cleanup_list*) noexcept { return false; }
+  static handle from_cpp(const fingersmc::py::NDArray<S>& v, rv_policy, cleanup_list*) noexcept {
+    return v.o.inc_ref();
+  }
+};
+
+}  // namespace nanobind::detail

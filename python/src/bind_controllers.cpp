@@ -88,7 +88,7 @@ std::string controllerDoc() {
 }
 
 template <class S>
-ReferenceSample<S> sampleOf(nb::handle theta_ref, nb::handle omega_ref, nb::handle alpha_ref) {
+ReferenceSample<S> sampleOf(ArrayLike theta_ref, ArrayLike omega_ref, ArrayLike alpha_ref) {
   ReferenceSample<S> r;
   r.theta = toFixedVector<S, kJoints>(theta_ref, "theta_ref", false);
   r.omega = toFixedVector<S, kJoints>(omega_ref, "omega_ref", false);
@@ -97,7 +97,7 @@ ReferenceSample<S> sampleOf(nb::handle theta_ref, nb::handle omega_ref, nb::hand
 }
 
 template <class C, class S>
-nb::object stepWith(C& c, nb::handle theta, nb::handle omega, const ReferenceSample<S>& ref, bool forces) {
+nb::object stepWith(C& c, ArrayLike theta, ArrayLike omega, const ReferenceSample<S>& ref, bool forces) {
   JointState<S> x;
   x.theta = toFixedVector<S, kJoints>(theta, "theta", false);
   x.omega = toFixedVector<S, kJoints>(omega, "omega", false);
@@ -117,7 +117,7 @@ constexpr const char* kStepDoc =
 template <class C, class S>
 void bindAccessors(nb::class_<C>& cls) {
   cls.def(
-      "reset", [](C& c, nb::handle theta0) { c.reset(toFixedVector<S, kJoints>(theta0, "theta0", false)); },
+      "reset", [](C& c, ArrayLike theta0) { c.reset(toFixedVector<S, kJoints>(theta0, "theta0", false)); },
       "theta0"_a, "Starts a run at tick 0 from the measured initial angles theta0 [rad].");
   cls.def_prop_ro(
       "sigma", [](const C& c) { return toNumpy(c.sigma()); },
@@ -166,14 +166,14 @@ nb::object bindController(nb::module_& m, const std::string& suffix) {
       "A controller with the library's defaults, the options given by keyword replaced (see the class doc).");
   cls.def(
       "step",
-      [](C& c, nb::handle theta, nb::handle omega, const ReferenceSample<S>& reference, bool forces) {
+      [](C& c, ArrayLike theta, ArrayLike omega, const ReferenceSample<S>& reference, bool forces) {
         return stepWith(c, theta, omega, reference, forces);
       },
       "theta"_a, "omega"_a, "reference"_a, nb::kw_only(), "forces"_a = false, kStepDoc);
   cls.def(
       "step",
-      [](C& c, nb::handle theta, nb::handle omega, nb::handle theta_ref, nb::handle omega_ref,
-         nb::handle alpha_ref, bool forces) {
+      [](C& c, ArrayLike theta, ArrayLike omega, ArrayLike theta_ref, ArrayLike omega_ref,
+         ArrayLike alpha_ref, bool forces) {
         return stepWith(c, theta, omega, sampleOf<S>(theta_ref, omega_ref, alpha_ref), forces);
       },
       "theta"_a, "omega"_a, "theta_ref"_a, "omega_ref"_a, "alpha_ref"_a, nb::kw_only(), "forces"_a = false,

@@ -38,7 +38,7 @@ void bindDynamics(nb::class_<Model<S>>& cls) {
   using M = Model<S>;
   cls.def(
       "mass_matrix",
-      [](const M& m, nb::handle theta) {
+      [](const M& m, ArrayLike theta) {
         return mapRows<S, 1>({theta}, {"theta"}, {3, 3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(massMatrix(m, RelativeTrig<S>(x[0])), out);
         });
@@ -51,7 +51,7 @@ void bindDynamics(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "coriolis_vector",
-      [](const M& m, nb::handle theta, nb::handle omega) {
+      [](const M& m, ArrayLike theta, ArrayLike omega) {
         return mapRows<S, 2>({theta, omega}, {"theta", "omega"}, {3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(coriolisVector(m, RelativeTrig<S>(x[0]), x[1]), out);
         });
@@ -63,7 +63,7 @@ void bindDynamics(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "coriolis_centrifugal",
-      [](const M& m, nb::handle theta, nb::handle omega) {
+      [](const M& m, ArrayLike theta, ArrayLike omega) {
         return mapRows<S, 2>({theta, omega}, {"theta", "omega"}, {3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(coriolisCentrifugal(m, RelativeTrig<S>(x[0]), x[1]), out);
         });
@@ -74,7 +74,7 @@ void bindDynamics(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "coriolis_matrix",
-      [](const M& m, nb::handle theta, nb::handle omega) {
+      [](const M& m, ArrayLike theta, ArrayLike omega) {
         return mapRows<S, 2>({theta, omega}, {"theta", "omega"}, {3, 3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(coriolisMatrix(m, RelativeTrig<S>(x[0]), x[1]), out);
         });
@@ -86,7 +86,7 @@ void bindDynamics(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "gravity_vector",
-      [](const M& m, nb::handle theta) {
+      [](const M& m, ArrayLike theta) {
         return mapRows<S, 1>({theta}, {"theta"}, {3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(gravityVector(m, Trig<S>(x[0])), out);
         });
@@ -102,8 +102,8 @@ void bindDynamicsWithTorque(nb::class_<Model<S>>& cls) {
   using M = Model<S>;
   cls.def(
       "forward_dynamics",
-      [](const M& m, nb::handle theta, nb::handle omega, nb::handle u, nb::handle tau_d) {
-        if (tau_d.is_none()) {
+      [](const M& m, ArrayLike theta, ArrayLike omega, ArrayLike u, ArrayLike tau_d) {
+        if (tau_d.h.is_none()) {
           return mapRows<S, 3>(
               {theta, omega, u}, {"theta", "omega", "u"}, {3},
               [&m](const Vec<S>* x, S* out) { storeRowMajor(forwardDynamics(m, x[0], x[1], x[2]), out); });
@@ -113,15 +113,15 @@ void bindDynamicsWithTorque(nb::class_<Model<S>>& cls) {
                                storeRowMajor(forwardDynamics(m, x[0], x[1], x[2], x[3]), out);
                              });
       },
-      "theta"_a, "omega"_a, "u"_a, "tau_d"_a = nb::none(),
+      "theta"_a, "omega"_a, "u"_a, nb::arg("tau_d").none() = nb::none(),
       (std::string("Joint accelerations M^-1 (u + tau_d - C - G) [rad/s^2] (paper eq. 1); theta [rad], omega "
                    "[rad/s], u the joint torques [N m], tau_d a disturbance torque [N m] (default 0).") +
        kBatchNote)
           .c_str());
   cls.def(
       "inverse_dynamics",
-      [](const M& m, nb::handle theta, nb::handle omega, nb::handle alpha, nb::handle tau_d) {
-        if (tau_d.is_none()) {
+      [](const M& m, ArrayLike theta, ArrayLike omega, ArrayLike alpha, ArrayLike tau_d) {
+        if (tau_d.h.is_none()) {
           return mapRows<S, 3>(
               {theta, omega, alpha}, {"theta", "omega", "alpha"}, {3},
               [&m](const Vec<S>* x, S* out) { storeRowMajor(inverseDynamics(m, x[0], x[1], x[2]), out); });
@@ -131,7 +131,7 @@ void bindDynamicsWithTorque(nb::class_<Model<S>>& cls) {
                                storeRowMajor(inverseDynamics(m, x[0], x[1], x[2], x[3]), out);
                              });
       },
-      "theta"_a, "omega"_a, "alpha"_a, "tau_d"_a = nb::none(),
+      "theta"_a, "omega"_a, "alpha"_a, nb::arg("tau_d").none() = nb::none(),
       (std::string(
            "Joint torques u = M alpha + C + G - tau_d [N m] (paper eq. 1); theta [rad], omega [rad/s], "
            "alpha the joint accelerations [rad/s^2], tau_d [N m] (default 0).") +
@@ -139,16 +139,16 @@ void bindDynamicsWithTorque(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "kinetic_energy",
-      [](const M& m, nb::handle theta, nb::handle omega) {
-        return mapRows<S, 2>({theta, omega}, {"theta", "omega"}, {},
-                             [&m](const Vec<S>* x, S* out) { *out = kineticEnergy(m, x[0], x[1]); });
+      [](const M& m, ArrayLike theta, ArrayLike omega) {
+        return mapRowsAny<S, 2>({theta, omega}, {"theta", "omega"}, {},
+                                [&m](const Vec<S>* x, S* out) { *out = kineticEnergy(m, x[0], x[1]); });
       },
       "theta"_a, "omega"_a,
       "Kinetic energy 1/2 omega^T M omega [J]: a float, or shape (N,) for a batch; theta [rad], omega "
       "[rad/s].");
   cls.def(
       "potential_energy",
-      [](const M& m, nb::handle theta) {
+      [](const M& m, ArrayLike theta) {
         return mapRows<S, 1>({theta}, {"theta"}, {},
                              [&m](const Vec<S>* x, S* out) { *out = potentialEnergy(m, x[0]); });
       },
@@ -164,7 +164,7 @@ void bindPoint(nb::class_<Model<S>>& cls, const char* name, const char* jac_name
   using M = Model<S>;
   cls.def(
       name,
-      [point](const M& m, nb::handle theta, int link) {
+      [point](const M& m, ArrayLike theta, int link) {
         checkLink(link);
         return mapRows<S, 1>({theta}, {"theta"}, {2}, [&](const Vec<S>* x, S* out) {
           storeRowMajor(point(m, Trig<S>(x[0]), link), out);
@@ -175,7 +175,7 @@ void bindPoint(nb::class_<Model<S>>& cls, const char* name, const char* jac_name
           .c_str());
   cls.def(
       jac_name,
-      [jac](const M& m, nb::handle theta, int link) {
+      [jac](const M& m, ArrayLike theta, int link) {
         checkLink(link);
         return mapRows<S, 1>({theta}, {"theta"}, {2, 3}, [&](const Vec<S>* x, S* out) {
           storeRowMajor(jac(m, Trig<S>(x[0]), link), out);
@@ -190,7 +190,7 @@ void bindKinematics(nb::class_<Model<S>>& cls) {
   using M = Model<S>;
   cls.def(
       "joint_positions",
-      [](const M& m, nb::handle theta) {
+      [](const M& m, ArrayLike theta) {
         return mapRows<S, 1>({theta}, {"theta"}, {4, 2}, [&m](const Vec<S>* x, S* out) {
           const FingerPoints<S> p = jointPositions(m, Trig<S>(x[0]));
           for (const Vector2<S>* v : {&p.mcp, &p.pip, &p.dip, &p.tip}) {
@@ -207,7 +207,7 @@ void bindKinematics(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "fingertip_position",
-      [](const M& m, nb::handle theta) {
+      [](const M& m, ArrayLike theta) {
         return mapRows<S, 1>({theta}, {"theta"}, {2}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(fingertipPosition(m, Trig<S>(x[0])), out);
         });
@@ -215,7 +215,7 @@ void bindKinematics(nb::class_<Model<S>>& cls) {
       "theta"_a, "Fingertip position (x, y) in the base frame [m], (2,) or (N, 2); theta [rad].");
   cls.def(
       "fingertip_jacobian",
-      [](const M& m, nb::handle theta) {
+      [](const M& m, ArrayLike theta) {
         return mapRows<S, 1>({theta}, {"theta"}, {2, 3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(fingertipJacobian(m, Trig<S>(x[0])), out);
         });
@@ -239,7 +239,7 @@ void bindKinematics(nb::class_<Model<S>>& cls) {
 }
 
 template <class S>
-nb::object allocate(const Model<S>& m, nb::handle theta, nb::handle u, const AllocationOptions<S>& o) {
+nb::object allocate(const Model<S>& m, ArrayLike theta, ArrayLike u, const AllocationOptions<S>& o) {
   raiseIfInvalid(validate(o), "");
   const Rows<S> th = toRows<S>(theta, "theta");
   const Rows<S> uu = toRows<S>(u, "u");
@@ -275,8 +275,8 @@ void bindTendons(nb::class_<Model<S>>& cls) {
   using M = Model<S>;
   cls.def(
       "tendon_map",
-      [](const M& m, nb::handle theta) {
-        nb::object both = mapRows<S, 1>({theta}, {"theta"}, {2, 3, 3}, [&m](const Vec<S>* x, S* out) {
+      [](const M& m, ArrayLike theta) {
+        nb::object both = mapRowsAny<S, 1>({theta}, {"theta"}, {2, 3, 3}, [&m](const Vec<S>* x, S* out) {
           const TendonMap<S> R = tendonMap(m, RelativeTrig<S>(x[0]));
           storeRowMajor(R.flexor, out);
           storeRowMajor(R.extensor, out + 9);
@@ -295,7 +295,7 @@ void bindTendons(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "tendon_torques",
-      [](const M& m, nb::handle theta, nb::handle flexor_N, nb::handle extensor_N) {
+      [](const M& m, ArrayLike theta, ArrayLike flexor_N, ArrayLike extensor_N) {
         return mapRows<S, 3>({theta, flexor_N, extensor_N}, {"theta", "flexor_N", "extensor_N"}, {3},
                              [&m](const Vec<S>* x, S* out) {
                                TendonForces<S> f;
@@ -312,13 +312,13 @@ void bindTendons(nb::class_<Model<S>>& cls) {
           .c_str());
   cls.def(
       "allocate_tendon_forces",
-      [](const M& m, nb::handle theta, nb::handle u, double pretension_N, nb::handle max_flexor_N,
-         nb::handle max_extensor_N) {
+      [](const M& m, ArrayLike theta, ArrayLike u, double pretension_N, ArrayLike max_flexor_N,
+         ArrayLike max_extensor_N) {
         AllocationOptions<S> o;
         o.pretension_N = static_cast<S>(pretension_N);
-        if (!max_flexor_N.is_none())
+        if (!max_flexor_N.h.is_none())
           o.max_flexor_N = toFixedVector<S, kJoints>(max_flexor_N, "max_flexor_N", true);
-        if (!max_extensor_N.is_none())
+        if (!max_extensor_N.h.is_none())
           o.max_extensor_N = toFixedVector<S, kJoints>(max_extensor_N, "max_extensor_N", true);
         return allocate(m, theta, u, o);
       },
@@ -338,7 +338,7 @@ void bindAppendixB(nb::class_<Model<S>>& cls) {
   using M = Model<S>;
   cls.def(
       "flexor_forces_appendix_b",
-      [](const M& m, nb::handle theta, nb::handle u) {
+      [](const M& m, ArrayLike theta, ArrayLike u) {
         return mapRows<S, 2>({theta, u}, {"theta", "u"}, {3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(flexorForcesAppendixB(m.params(), x[0], x[1]), out);
         });
@@ -349,7 +349,7 @@ void bindAppendixB(nb::class_<Model<S>>& cls) {
       "as printed (signs free: a negative force means the extensor should pull). (3,) or (N, 3).");
   cls.def(
       "extensor_forces_appendix_b",
-      [](const M& m, nb::handle theta, nb::handle u) {
+      [](const M& m, ArrayLike theta, ArrayLike u) {
         return mapRows<S, 2>({theta, u}, {"theta", "u"}, {3}, [&m](const Vec<S>* x, S* out) {
           storeRowMajor(extensorForcesAppendixB(m.params(), x[0], x[1]), out);
         });

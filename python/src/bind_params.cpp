@@ -45,9 +45,9 @@ constexpr const char* kGravityDoc =
     "Default (0, -9.81).";
 
 template <int N>
-nb::object view(Eigen::Matrix<double, N, 1>& v, nb::handle owner) {
+NDArray<double> view(Eigen::Matrix<double, N, 1>& v, nb::handle owner) {
   const std::size_t shape[1] = {static_cast<std::size_t>(N)};
-  return nb::cast(nb::ndarray<nb::numpy, double>(v.data(), 1, shape, owner));
+  return NDArray<double>{nb::cast(nb::ndarray<nb::numpy, double>(v.data(), 1, shape, owner))};
 }
 
 void setField(P& p, const std::string& name, nb::handle value) {
@@ -110,12 +110,12 @@ void bindParams(nb::module_& m) {
     const std::string name = f.name;
     cls.def_prop_rw(
         f.name, [member](nb::handle self) { return view<kJoints>(nb::cast<P&>(self).*member, self); },
-        [member, name](P& p, nb::handle v) { p.*member = toFixedVector<double, kJoints>(v, name, false); },
+        [member, name](P& p, ArrayLike v) { p.*member = toFixedVector<double, kJoints>(v, name, false); },
         f.doc);
   }
   cls.def_prop_rw(
       "gravity_mps2", [](nb::handle self) { return view<2>(nb::cast<P&>(self).gravity_mps2, self); },
-      [](P& p, nb::handle v) { p.gravity_mps2 = toFixedVector<double, 2>(v, "gravity_mps2", false); },
+      [](P& p, ArrayLike v) { p.gravity_mps2 = toFixedVector<double, 2>(v, "gravity_mps2", false); },
       kGravityDoc);
   cls.def(
       "validate", [](const P& p) { raiseIfInvalid(validate(p), ""); },

@@ -32,7 +32,7 @@ void bindSample(nb::module_& m, const char* name) {
                                  "(C++ fingersmc::ReferenceSample), each of shape (3,).")
       .def(
           "__init__",
-          [](ReferenceSample<S>* self, nb::handle theta, nb::handle omega, nb::handle alpha) {
+          [](ReferenceSample<S>* self, ArrayLike theta, ArrayLike omega, ArrayLike alpha) {
             new (self) ReferenceSample<S>();
             self->theta = toFixedVector<S, kJoints>(theta, "theta", false);
             self->omega = toFixedVector<S, kJoints>(omega, "omega", false);
@@ -51,7 +51,7 @@ void bindSample(nb::module_& m, const char* name) {
 
 /// theta, omega, alpha at the times t: (3,) each for a scalar t, (N, 3) for N times.
 template <class S>
-nb::object evaluateAt(const PolynomialReference<S>& p, nb::handle t) {
+nb::object evaluateAt(const PolynomialReference<S>& p, ArrayLike t) {
   const InArray<S> times = toArray<S>(t, "t");
   const bool scalar = times.ndim() == 0 || !nb::hasattr(t, "__len__");
   if (times.ndim() > 1) throw nb::value_error("t: expected a number or a 1-d array of times [s]");
@@ -77,7 +77,7 @@ void bindPolynomial(nb::module_& m, const char* name, const char* doc) {
   using P = PolynomialReference<S>;
   nb::class_<P> cls(m, name, doc);
   cls.def(
-      "evaluate", [](const P& p, nb::handle t) { return evaluateAt(p, t); }, "t"_a,
+      "evaluate", [](const P& p, ArrayLike t) { return evaluateAt(p, t); }, "t"_a,
       "(theta [rad], omega [rad/s], alpha [rad/s^2]) at the times t [s]: (3,) arrays for a number, (N, 3) "
       "for "
       "N times. Outside [t_begin_s, t_end_s] the end value with zero derivatives.");
@@ -120,7 +120,7 @@ void bindData(nb::module_& m) {
                 "increasing, theta_rad [rad] with one row (MCP, PIP, DIP) per sample.")
       .def(
           "__init__",
-          [](D* self, nb::handle t_s, nb::handle theta_rad, const std::string& path) {
+          [](D* self, ArrayLike t_s, ArrayLike theta_rad, const std::string& path) {
             const InArray<double> t = toArray<double>(t_s, "t_s");
             const Rows<double> th = toRows<double>(theta_rad, "theta_rad");
             if (t.ndim() != 1 || t.shape(0) != th.n || !th.batch)
