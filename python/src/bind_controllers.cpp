@@ -82,6 +82,7 @@ std::string controllerDoc() {
     const std::string unit = c.unit[0] ? std::string(" [") + c.unit + "]" : "";
     doc += std::string("    ") + c.field + unit + ": " + c.help + ". Default " + defaults[i++] + ".\n";
   }
+  if (!doc.empty() && 'a' <= doc[0] && doc[0] <= 'z') doc[0] = static_cast<char>(doc[0] - 'a' + 'A');
   doc += "\nAn option that does not validate raises ValueError naming it (\"" + std::string(Tr::kField) +
          ".dt_s: must be positive and finite (got 0)\"); an unknown keyword raises TypeError.";
   return doc;

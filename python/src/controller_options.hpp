@@ -35,6 +35,23 @@ inline constexpr CommonOption kCommonOptions[] = {
     {"max_extensor_N", "N", "Extensor force limits of the allocation (one value or three; inf: no limit)"},
 };
 
+/// A number from v, or ValueError naming the option.
+inline double toNumber(nb::handle v, const std::string& name) {
+  double d = 0.0;
+  if (!nb::try_cast(v, d, true))
+    throw nb::value_error(
+        (name + ": expected a number (got " + nb::cast<std::string>(nb::repr(v)) + ")").c_str());
+  return d;
+}
+
+/// True or False from v, or ValueError naming the option.
+inline bool toBool(nb::handle v, const std::string& name) {
+  if (!nb::isinstance<nb::bool_>(v))
+    throw nb::value_error(
+        (name + ": expected True or False (got " + nb::cast<std::string>(nb::repr(v)) + ")").c_str());
+  return nb::cast<bool>(v);
+}
+
 template <class S, class O>
 void setTunable(O& o, const TunableField<O, JointVector<S>>& f, nb::handle v, const std::string& prefix) {
   o.*f.member = toFixedVector<S, kJoints>(v, prefix + f.field, true);
@@ -58,13 +75,13 @@ void setTunable(O& o, const TunableField<O, T>& f, nb::handle v, const std::stri
         (prefix + f.field + ": must be one of " + names + " (got " + nb::cast<std::string>(nb::repr(v)) + ")")
             .c_str());
   } else {
-    o.*f.member = static_cast<T>(nb::cast<double>(v));
+    o.*f.member = static_cast<T>(toNumber(v, prefix + f.field));
   }
 }
 
 template <class O>
-void setTunable(O& o, const SwitchField<O>& f, nb::handle v, const std::string&) {
-  o.*f.member = nb::cast<bool>(v);
+void setTunable(O& o, const SwitchField<O>& f, nb::handle v, const std::string& prefix) {
+  o.*f.member = toBool(v, prefix + f.field);
 }
 
 template <class S, class O>
@@ -89,10 +106,13 @@ nb::object getTunable(const O& o, const SwitchField<O>& f) {
 /// Sets the common option `name` from v; false when there is none of that name.
 template <class S, class O>
 bool setCommon(O& o, const std::string& name, nb::handle v, const std::string& prefix) {
-  const auto scalar = [&v]() { return static_cast<S>(nb::cast<double>(v)); };
+  const auto scalar = [&]() { return static_cast<S>(toNumber(v, prefix + name)); };
   if (name == "dt_s") {
     o.dt_s = scalar();
   } else if (name == "model") {
+    if (!nb::isinstance<Params<double>>(v))
+      throw nb::value_error(
+          (prefix + name + ": expected a Params (got " + nb::cast<std::string>(nb::repr(v)) + ")").c_str());
     o.model = nb::cast<const Params<double>&>(v).template cast<S>();
   } else if (name == "max_abs_angle_rad") {
     o.safety.max_abs_angle_rad = scalar();

@@ -67,7 +67,6 @@ def bad_values(value):
 @pytest.mark.parametrize("name", list(fingersmc.CONTROLLERS))
 def test_every_numeric_option_is_validated_by_name(name):
     cls = fingersmc.CONTROLLERS[name]
-    prefix = cls().options and None
     defaults = cls().options
     # The prefix of the C++ validation messages (ControllerTraits::kField).
     prefix = name.replace("-", "_")
@@ -92,8 +91,18 @@ def test_bad_kinds_of_options(name):
         cls(no_such_option=1)
     with pytest.raises(ValueError, match=rf"^{prefix}\.max_abs_torque_Nm: expected 3 values"):
         cls(max_abs_torque_Nm=[1, 2])
+    with pytest.raises(ValueError, match=rf"^{prefix}\.dt_s: expected a number \(got 'fast'\)$"):
+        cls(dt_s="fast")
+    with pytest.raises(ValueError, match=rf"^{prefix}\.model: expected a Params"):
+        cls(model={"mass_kg": [1, 1, 1]})
     with pytest.raises(ValueError, match=rf"^{prefix}\.model\.mass_kg\[0\]: must be positive"):
         cls(model=fingersmc.Params(mass_kg=[-1, 0.0032, 0.001]))
+
+
+def test_switch_option_takes_a_bool():
+    assert fingersmc.Pid(gravity_feedforward=False).options["gravity_feedforward"] is False
+    with pytest.raises(ValueError, match=r"^pid\.gravity_feedforward: expected True or False \(got 0\)$"):
+        fingersmc.Pid(gravity_feedforward=0)
 
 
 def test_enum_option_names_its_values():
