@@ -16,7 +16,9 @@ if(NOT _fingersmc_nb_result EQUAL 0)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(fingersmc_python NB_STATIC
+# NOMINSIZE: the build type's -O3 for the core's functions, not nanobind's
+# default -Os.
+nanobind_add_module(fingersmc_python NB_STATIC NOMINSIZE
   src/module.cpp
   src/bind_params.cpp
   src/bind_model.cpp

@@ -45,6 +45,9 @@ def main():
     theta_list = [0.1, 0.2, 0.3]
     m = fingersmc.Model()
     rows.append(("mass_matrix (float64, list in)", best_ns(lambda: m.mass_matrix(theta_list), 20000, args.repeat), None))
+    # A float out: the call and its input conversion without a result array.
+    t1 = theta[0].copy()
+    rows.append(("potential_energy (float64)", best_ns(lambda: m.potential_energy(t1), 20000, args.repeat), None))
     for name in fingersmc.CONTROLLERS:
         c = fingersmc.controller(name)
         c.reset(theta[0])
