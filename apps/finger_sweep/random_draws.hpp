@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The random parameters of one sweep run (issue 5), drawn from a portable
+// The random parameters of one sweep run, drawn from a portable
 // generator so that the same (seed, run index) gives the same numbers on
 // every compiler, standard library and thread count: SplitMix64 and an
 // explicit uniform transform, never <random>'s distributions.

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Properties of finger_sweep's output (issue 5), each able to fail:
+"""Properties of finger_sweep's output, each able to fail:
 
 - the same seed gives the same file byte for byte with 1, 2 and 3 threads
   (every drawn distribution switched on: model error, fault ranges, noise,
