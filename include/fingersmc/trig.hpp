@@ -18,102 +18,8 @@ namespace detail {
 /// arguments go to std::sin/std::cos.
 inline constexpr double kSinCosKernelBound = 32.0;
 
-/// sin and cos of x at once, inline, branch-free and without errno, for
-/// double and float: the three pairs of a configuration are most of the
-/// cost of M, C, G and R (docs/performance.md). Cody-Waite reduction by
-/// pi/2 (pi/2 split so that k * part is exact for |k| < 2^12), then
-/// fdlibm's minimax polynomials (__kernel_sin, __kernel_cos) in double and
-/// Cephes' sinf/cosf polynomials in float on [-pi/4, pi/4]; the quadrant
-/// comes from the low bits of the rounding shift. Error against glibc
-/// for |x| <= kSinCosKernelBound: at most 2 ulp (double and float),
-/// checked at start-up by apps/benchmarks/bench_core.cpp. Other scalar types
-/// and -ffast-math builds (which would fold the rounding shift) use std.
-template <class Scalar>
-inline void sinCos(Scalar x, Scalar& s, Scalar& c) noexcept {
-  using std::abs;
-  using std::cos;
-  using std::sin;
-#if !defined(__FAST_MATH__)
-  if constexpr (std::is_same_v<Scalar, double>) {
-    if (abs(x) <= kSinCosKernelBound) {                      // false for NaN
-      constexpr double kShift = 6755399441055744.0;          // 1.5 * 2^52: rounds to an integer
-      const double t = x * 0.63661977236758134308 + kShift;  // 2/pi
-      const double k = t - kShift;
-      std::uint64_t q;  // k mod 4 in the low bits of t
-      std::memcpy(&q, &t, sizeof q);
-      const double r = ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11) -
-                       k * 2.02226624879595063154e-21;
-      const double z = r * r;
-      const double sp =
-          r + z * r *
-                  (-1.66666666666666324348e-01 +
-                   z * (8.33333333332248946124e-03 +
-                        z * (-1.98412698298579493134e-04 +
-                             z * (2.75573137070700676789e-06 +
-                                  z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-      const double z2 = z * z;
-      const double cr = z * (4.16666666666666019037e-02 +
-                             z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05)) +
-                        z2 * z2 *
-                            (-2.75573143513906633035e-07 +
-                             z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
-      const double hz = 0.5 * z;
-      const double w = 1.0 - hz;
-      const double cp = w + (((1.0 - w) - hz) + z * cr);  // fdlibm: 1 - z/2 without losing its low bits
-      std::uint64_t bs, bc;
-      std::memcpy(&bs, &sp, sizeof bs);
-      std::memcpy(&bc, &cp, sizeof bc);
-      const std::uint64_t odd = std::uint64_t(0) - (q & 1u);  // quadrants 1, 3 swap sin and cos
-      const std::uint64_t bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 62);  // sign: quadrants 2, 3
-      const std::uint64_t bc_out =
-          ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 62);  // sign: quadrants 1, 2
-      std::memcpy(&s, &bs_out, sizeof s);
-      std::memcpy(&c, &bc_out, sizeof c);
-      return;
-    }
-  } else if constexpr (std::is_same_v<Scalar, float>) {
-    if (abs(x) <= static_cast<float>(kSinCosKernelBound)) {  // false for NaN
-      constexpr float kShift = 12582912.0f;                  // 1.5 * 2^23
-      const float t = x * 0.636619772f + kShift;
-      const float k = t - kShift;
-      std::uint32_t q;
-      std::memcpy(&q, &t, sizeof q);
-      const float r = (((x - k * 1.5703125f) - k * 4.837512969970703125e-4f) - k * 7.549533620476722717e-8f) -
-                      k * 2.5633440682570896e-12f;
-      const float z = r * r;
-      const float sp = r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
-      const float cp =
-          (1.0f - 0.5f * z) +
-          z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
-      std::uint32_t bs, bc;
-      std::memcpy(&bs, &sp, sizeof bs);
-      std::memcpy(&bc, &cp, sizeof bc);
-      const std::uint32_t odd = 0u - (q & 1u);
-      const std::uint32_t bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 30);
-      const std::uint32_t bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 30);
-      std::memcpy(&s, &bs_out, sizeof s);
-      std::memcpy(&c, &bc_out, sizeof c);
-      return;
-    }
-  }
-#endif
-  s = sin(x);
-  c = cos(x);
-}
-
-// Several sin/cos pairs at once: the same kernel, operation for operation,
-// on SIMD lanes (GCC/Clang vector extensions: SSE2 on x86-64, no
-// intrinsics). Same IEEE operations in the same order, so each lane equals
-// the scalar sinCos() bit for bit (tests/test_trig.cpp); the scalar kernel
-// stays the one firmware uses. FINGERSMC_NO_SIMD_TRIG turns it off.
-#if (defined(__SSE2__) || defined(__ARM_NEON)) && !defined(__FAST_MATH__) && !defined(FINGERSMC_NO_SIMD_TRIG)
-#define FINGERSMC_SIMD_TRIG 1
-typedef double Double2 __attribute__((vector_size(16)));
-typedef std::uint64_t Uint64x2 __attribute__((vector_size(16)));
-typedef float Float4 __attribute__((vector_size(16)));
-typedef std::uint32_t Uint32x4 __attribute__((vector_size(16)));
-
-/// The same bits as another lane type (std::memcpy: no aliasing issue).
+/// The same bits as another type of the same size (std::memcpy: no
+/// aliasing issue; compiles to a register move).
 template <class To, class From>
 inline To laneCast(const From& from) noexcept {
   static_assert(sizeof(To) == sizeof(From), "same size");
@@ -122,60 +28,108 @@ inline To laneCast(const From& from) noexcept {
   return to;
 }
 
-/// sinCos() of both lanes of x; every |x| must be <= kSinCosKernelBound.
-inline void sinCosLanes(Double2 x, Double2& s, Double2& c) noexcept {
-  constexpr double kShift = 6755399441055744.0;
-  const Double2 t = x * 0.63661977236758134308 + kShift;
-  const Double2 k = t - kShift;
-  const Uint64x2 q = laneCast<Uint64x2>(t);
-  const Double2 r = ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11) -
-                    k * 2.02226624879595063154e-21;
-  const Double2 z = r * r;
-  const Double2 sp =
-      r + z * r *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const Double2 z2 = z * z;
-  const Double2 cr =
+/// The double kernel of sinCos(), for V = double (U = std::uint64_t) or a
+/// vector of doubles (U = a vector of std::uint64_t of the same lanes): one
+/// text for both, so that a lane computes exactly what the scalar does.
+/// Every |x| must be <= kSinCosKernelBound.
+template <class V, class U>
+inline void sinCosKernel64(V x, V& s, V& c) noexcept {
+  constexpr double kShift = 6755399441055744.0;     // 1.5 * 2^52: rounds to an integer
+  const V t = x * 0.63661977236758134308 + kShift;  // 2/pi
+  const V k = t - kShift;
+  const U q = laneCast<U>(t);  // k mod 4 in the low bits of t
+  const V r = ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11) -
+              k * 2.02226624879595063154e-21;
+  const V z = r * r;
+  const V sp = r + z * r *
+                       (-1.66666666666666324348e-01 +
+                        z * (8.33333333332248946124e-03 +
+                             z * (-1.98412698298579493134e-04 +
+                                  z * (2.75573137070700676789e-06 +
+                                       z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const V z2 = z * z;
+  const V cr =
       z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05)) +
       z2 * z2 *
           (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
-  const Double2 hz = 0.5 * z;
-  const Double2 w = 1.0 - hz;
-  const Double2 cp = w + (((1.0 - w) - hz) + z * cr);
-  const Uint64x2 bs = laneCast<Uint64x2>(sp);
-  const Uint64x2 bc = laneCast<Uint64x2>(cp);
-  const Uint64x2 odd = std::uint64_t(0) - (q & 1u);
-  const Uint64x2 bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 62);
-  const Uint64x2 bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 62);
-  s = laneCast<Double2>(bs_out);
-  c = laneCast<Double2>(bc_out);
+  const V hz = 0.5 * z;
+  const V w = 1.0 - hz;
+  const V cp = w + (((1.0 - w) - hz) + z * cr);  // fdlibm: 1 - z/2 without losing its low bits
+  const U bs = laneCast<U>(sp);
+  const U bc = laneCast<U>(cp);
+  const U odd = std::uint64_t(0) - (q & 1u);                              // quadrants 1, 3 swap sin and cos
+  const U bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 62);         // sign: quadrants 2, 3
+  const U bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 62);  // sign: quadrants 1, 2
+  s = laneCast<V>(bs_out);
+  c = laneCast<V>(bc_out);
 }
 
-/// sinCos() of the four lanes of x; every |x| must be <= kSinCosKernelBound.
-inline void sinCosLanes(Float4 x, Float4& s, Float4& c) noexcept {
-  constexpr float kShift = 12582912.0f;
-  const Float4 t = x * 0.636619772f + kShift;
-  const Float4 k = t - kShift;
-  const Uint32x4 q = laneCast<Uint32x4>(t);
-  const Float4 r = (((x - k * 1.5703125f) - k * 4.837512969970703125e-4f) - k * 7.549533620476722717e-8f) -
-                   k * 2.5633440682570896e-12f;
-  const Float4 z = r * r;
-  const Float4 sp = r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
-  const Float4 cp =
-      (1.0f - 0.5f * z) +
-      z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
-  const Uint32x4 bs = laneCast<Uint32x4>(sp);
-  const Uint32x4 bc = laneCast<Uint32x4>(cp);
-  const Uint32x4 odd = 0u - (q & 1u);
-  const Uint32x4 bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 30);
-  const Uint32x4 bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 30);
-  s = laneCast<Float4>(bs_out);
-  c = laneCast<Float4>(bc_out);
+/// The float kernel of sinCos(), for V = float (U = std::uint32_t) or a
+/// vector of floats, as sinCosKernel64.
+template <class V, class U>
+inline void sinCosKernel32(V x, V& s, V& c) noexcept {
+  constexpr float kShift = 12582912.0f;  // 1.5 * 2^23
+  const V t = x * 0.636619772f + kShift;
+  const V k = t - kShift;
+  const U q = laneCast<U>(t);
+  const V r = (((x - k * 1.5703125f) - k * 4.837512969970703125e-4f) - k * 7.549533620476722717e-8f) -
+              k * 2.5633440682570896e-12f;
+  const V z = r * r;
+  const V sp = r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+  const V cp = (1.0f - 0.5f * z) +
+               z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+  const U bs = laneCast<U>(sp);
+  const U bc = laneCast<U>(cp);
+  const U odd = 0u - (q & 1u);
+  const U bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 30);
+  const U bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 30);
+  s = laneCast<V>(bs_out);
+  c = laneCast<V>(bc_out);
 }
+
+/// sin and cos of x at once, inline, branch-free and without errno, for
+/// double and float: the three pairs of a configuration are most of the
+/// cost of M, C, G and R (docs/performance.md). Cody-Waite reduction by
+/// pi/2 (pi/2 split so that k * part is exact for |k| < 2^12), then
+/// fdlibm's minimax polynomials (__kernel_sin, __kernel_cos) in double and
+/// Cephes' sinf/cosf polynomials in float on [-pi/4, pi/4]; the quadrant
+/// comes from the low bits of the rounding shift. Error against glibc
+/// for |x| <= kSinCosKernelBound: at most 2 ulp (double and float),
+/// checked by tests/test_trig.cpp. Other scalar types and -ffast-math
+/// builds (which would fold the rounding shift) use std.
+template <class Scalar>
+inline void sinCos(Scalar x, Scalar& s, Scalar& c) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+#if !defined(__FAST_MATH__)
+  if constexpr (std::is_same_v<Scalar, double>) {
+    if (abs(x) <= kSinCosKernelBound) {  // false for NaN
+      sinCosKernel64<double, std::uint64_t>(x, s, c);
+      return;
+    }
+  } else if constexpr (std::is_same_v<Scalar, float>) {
+    if (abs(x) <= static_cast<float>(kSinCosKernelBound)) {  // false for NaN
+      sinCosKernel32<float, std::uint32_t>(x, s, c);
+      return;
+    }
+  }
+#endif
+  s = sin(x);
+  c = cos(x);
+}
+
+// Several sin/cos pairs at once: the same kernel text on SIMD lanes
+// (GCC/Clang vector extensions: SSE2 on x86-64, no intrinsics), so each
+// lane equals the scalar sinCos() bit for bit (tests/test_trig.cpp); the
+// scalar kernel stays the one firmware uses. FINGERSMC_NO_SIMD_TRIG turns
+// it off.
+#if (defined(__SSE2__) || defined(__ARM_NEON)) && !defined(__FAST_MATH__) && !defined(FINGERSMC_NO_SIMD_TRIG)
+#define FINGERSMC_SIMD_TRIG 1
+typedef double Double2 __attribute__((vector_size(16)));
+typedef std::uint64_t Uint64x2 __attribute__((vector_size(16)));
+typedef float Float4 __attribute__((vector_size(16)));
+typedef std::uint32_t Uint32x4 __attribute__((vector_size(16)));
 #endif
 
 /// sinCos() of N angles (N <= 4) at once: on SIMD lanes where the build
@@ -193,7 +147,7 @@ inline void sinCosMany(const Scalar (&x)[N], Scalar (&s)[N], Scalar (&c)[N]) noe
       if constexpr (std::is_same_v<Scalar, float>) {
         Float4 v = {0.0f, 0.0f, 0.0f, 0.0f}, vs, vc;
         for (int i = 0; i < N; ++i) v[i] = x[i];
-        sinCosLanes(v, vs, vc);
+        sinCosKernel32<Float4, Uint32x4>(v, vs, vc);
         for (int i = 0; i < N; ++i) {
           s[i] = vs[i];
           c[i] = vc[i];
@@ -201,7 +155,7 @@ inline void sinCosMany(const Scalar (&x)[N], Scalar (&s)[N], Scalar (&c)[N]) noe
       } else {
         for (int i = 0; i < N; i += 2) {
           Double2 v = {x[i], i + 1 < N ? x[i + 1] : 0.0}, vs, vc;
-          sinCosLanes(v, vs, vc);
+          sinCosKernel64<Double2, Uint64x2>(v, vs, vc);
           s[i] = vs[0];
           c[i] = vc[0];
           if (i + 1 < N) {
