@@ -37,12 +37,14 @@ if(FINGERSMC_FUZZ)
   endfunction()
   fingersmc_add_fuzzer(fuzz_reference_csv ${FINGERSMC_RELIABILITY_DIR}/fuzz_reference_csv.cpp)
   # The config reader is internal to finger_sim's parseCommandLine, so the
-  # target compiles that file itself (it needs CLI11, not the simulator).
+  # target compiles finger_sim's option files and the shared CLI library
+  # itself (they need CLI11, not the simulator).
   set(_fingersmc_cli_options ${PROJECT_SOURCE_DIR}/apps/finger_sim/cli_options.cpp)
   if(EXISTS ${_fingersmc_cli_options})
     find_package(CLI11 2.1 REQUIRED CONFIG)
+    file(GLOB _fingersmc_cli_common ${PROJECT_SOURCE_DIR}/apps/common/*.cpp)
     fingersmc_add_fuzzer(fuzz_config_file ${FINGERSMC_RELIABILITY_DIR}/fuzz_config_file.cpp ${_fingersmc_cli_options}
-      ${PROJECT_SOURCE_DIR}/apps/common/cli_text.cpp)
+      ${PROJECT_SOURCE_DIR}/apps/finger_sim/sim_option_table.cpp ${_fingersmc_cli_common})
     target_include_directories(fuzz_config_file PRIVATE ${PROJECT_SOURCE_DIR}/apps/finger_sim ${PROJECT_SOURCE_DIR}/apps/common)
     target_link_libraries(fuzz_config_file PRIVATE CLI11::CLI11)
     target_compile_definitions(fuzz_config_file PRIVATE

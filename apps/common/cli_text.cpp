@@ -66,6 +66,19 @@ std::string shortestNumber(double x) {
   return std::string(buf, r.ptr);
 }
 
+std::string compactNumber(double x) {
+  std::string s = shortestNumber(x);
+  // to_chars pads the exponent to two digits ("3e-04"); the zero adds a
+  // character and nothing to the value.
+  const auto e = s.find('e');
+  if (e != std::string::npos) {
+    std::size_t d = e + 1;
+    if (d < s.size() && (s[d] == '-' || s[d] == '+')) ++d;
+    while (d + 1 < s.size() && s[d] == '0') s.erase(d, 1);
+  }
+  return s;
+}
+
 std::string printableLine(const std::string& what) {
   constexpr std::size_t kMaxBytes = 280;  // + "finger_sim: " + "..." stays under 300
   std::string out;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // finger_sim: runs the paper scenario (spec 7) or a variant of it, writes
-// the trace CSV and prints a summary (issue 4). Every error is caught here:
+// the trace CSV and prints a summary. Every error is caught here:
 // exit 0 on success, 2 for bad input (one line naming the flag, file, line
 // or field), 1 when the simulation or the writing fails.
 #include <chrono>
@@ -19,6 +19,7 @@
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/scenario.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
+#include "library_refusal.hpp"
 #include "summary.hpp"
 #include "trace_writer.hpp"
 
@@ -28,116 +29,50 @@ namespace sim = fingersmc::sim;
 using finger_sim::CliOptions;
 using finger_sim::UsageError;
 
-/// The flag that sets a field of ScenarioOptions (ScenarioOptions::validate's
-/// names), so that a value the simulator refuses is reported as the user
-/// typed it.
-const char* flagOfField(const std::string& field) {
-  struct Map {
-    const char* prefix;
-    const char* flag;
-  };
-  static const Map kMap[] = {
-      {"duration_s", "--duration"},
-      {"dt_s", "--dt"},
-      {"smc.lambda_per_s", "--lambda"},
-      {"smc.gamma_per_s", "--gamma"},
-      {"smc.filter_tau_s", "--filter-tau"},
-      {"smc.dt_s", "--dt"},
-      {"smc_model.lambda_per_s", "--lambda"},
-      {"smc_model.gamma_per_s", "--gamma"},
-      {"smc_model.boundary_layer_rad_s", "--boundary-layer"},
-      {"ctc.kp_per_s2", "--ctc-kp"},
-      {"ctc.kd_per_s", "--ctc-kd"},
-      {"pid.kp_Nm_per_rad", "--pid-kp"},
-      {"pid.ki_Nm_per_rad_s", "--pid-ki"},
-      {"pid.kd_Nms_per_rad", "--pid-kd"},
-      {"pid.integral_limit_Nm", "--pid-integral-limit"},
-      {"model_scale", "--model-scale"},
-      {"plant.fault.mu_Nm", "--fault-mu"},
-      {"plant.fault.time_s", "--fault-time"},
-      {"plant.params.gravity_mps2", "--gravity"},
-      {"plant.rtol", "--rtol"},
-      {"plant.atol", "--atol"},
-      {"plant.erk_fixed_steps_per_sample", "--erk-steps"},
-      {"controller", "--controller"},
-      {"reference", "--reference"},
-  };
-  for (const Map& m : kMap) {
-    if (field.rfind(m.prefix, 0) == 0) return m.flag;
-  }
-  return nullptr;
-}
-
 sim::ScenarioOptions scenarioOf(const CliOptions& c,
                                 const fingersmc::PolynomialReference<double>& reference) {
   sim::ScenarioOptions o = sim::defaultScenario(reference);
   o.duration_s = c.duration_s;
   o.dt_s = c.dt_s;
   o.max_samples = finger_sim::kMaxSamples;
+  o.controller = c.controller;
   o.smc.lambda_per_s = c.lambda_per_s;
   o.smc.gamma_per_s = c.gamma_per_s;
   o.smc.filter_tau_s = c.filter_tau_s;
-  o.smc.filter_start = c.init_ueq == finger_sim::FilterStartKind::gravity ? fingersmc::FilterStart::gravity
-                                                                          : fingersmc::FilterStart::zero;
+  o.smc.filter_start = c.init_ueq;
   // The model-based SMC shares the paper controller's Lambda and Gamma
   // (the parser refuses these flags for ctc and pid).
   o.smc_model.lambda_per_s = c.lambda_per_s;
   o.smc_model.gamma_per_s = c.gamma_per_s;
-  // The baselines' own gains, where given (else their Options' defaults).
-  if (c.boundary_layer_rad_s) o.smc_model.boundary_layer_rad_s = *c.boundary_layer_rad_s;
-  if (c.ctc_kp_per_s2) o.ctc.kp_per_s2 = *c.ctc_kp_per_s2;
-  if (c.ctc_kd_per_s) o.ctc.kd_per_s = *c.ctc_kd_per_s;
-  if (c.pid_kp_Nm_per_rad) o.pid.kp_Nm_per_rad = *c.pid_kp_Nm_per_rad;
-  if (c.pid_ki_Nm_per_rad_s) o.pid.ki_Nm_per_rad_s = *c.pid_ki_Nm_per_rad_s;
-  if (c.pid_kd_Nms_per_rad) o.pid.kd_Nms_per_rad = *c.pid_kd_Nms_per_rad;
-  if (c.pid_integral_limit_Nm) o.pid.integral_limit_Nm = *c.pid_integral_limit_Nm;
+  o.smc_model.boundary_layer_rad_s = c.boundary_layer_rad_s;
+  o.ctc.kp_per_s2 = c.ctc_kp_per_s2;
+  o.ctc.kd_per_s = c.ctc_kd_per_s;
+  o.pid.kp_Nm_per_rad = c.pid_kp_Nm_per_rad;
+  o.pid.ki_Nm_per_rad_s = c.pid_ki_Nm_per_rad_s;
+  o.pid.kd_Nms_per_rad = c.pid_kd_Nms_per_rad;
+  o.pid.integral_limit_Nm = c.pid_integral_limit_Nm;
   o.pid.gravity_feedforward = c.pid_gravity_feedforward;
   o.model_scale = c.model_scale;
   // The controller's model copies the plant's (spec 7), gravity included.
   o.plant.params.gravity_mps2 = c.gravity_mps2;
-  switch (c.controller) {
-    case finger_sim::ControllerKind::smc:
-      o.controller = sim::ControllerKind::smc;
-      break;
-    case finger_sim::ControllerKind::smc_model:
-      o.controller = sim::ControllerKind::smc_model;
-      break;
-    case finger_sim::ControllerKind::ctc:
-      o.controller = sim::ControllerKind::ctc;
-      break;
-    case finger_sim::ControllerKind::pid:
-      o.controller = sim::ControllerKind::pid;
-      break;
-  }
-  o.plant.integrator =
-      c.integrator == finger_sim::IntegratorKind::cvode ? sim::Integrator::cvode : sim::Integrator::erk;
+  o.plant.integrator = c.integrator;
   if (c.rtol) o.plant.rtol = *c.rtol;
   if (c.atol) o.plant.atol = *c.atol;
   o.plant.erk_fixed_steps_per_sample = c.erk_fixed_steps;
   o.plant.fault.enabled = c.fault_enabled;
   o.plant.fault.mu_Nm = c.fault_mu_Nm;
   o.plant.fault.time_s = c.fault_time_s;
-  o.plant.fault.model =
-      c.friction == finger_sim::FrictionKind::exact ? sim::FrictionModel::exact : sim::FrictionModel::tanh;
+  o.plant.fault.model = c.friction;
   return o;
 }
 
 /// The first issue of a failed validation as one line naming its flag.
 [[noreturn]] void reportInvalid(const fingersmc::ValidationReport& report) {
-  const fingersmc::ValidationIssue& v = report[0];
-  const std::string field = v.field;
-  if (field == "controller") {
+  if (std::string(report[0].field) == "controller") {
     // The value is the enum's number, of no use to the user.
-    throw UsageError(std::string("--controller: ") + v.problem);
+    throw UsageError(std::string("--controller: ") + report[0].problem);
   }
-  const char* flag = flagOfField(field);
-  std::string line = flag ? std::string(flag) + ": " : "scenario field '" + field + "': ";
-  if (v.index >= 0) line += "value " + std::to_string(v.index + 1) + " ";
-  char num[32];
-  line +=
-      std::string(v.problem) + " (got " + std::string(num, finger_sim::formatShortest(num, v.value)) + ")";
-  if (report.total() > 1) line += " (and " + std::to_string(report.total() - 1) + " more)";
-  throw UsageError(line);
+  throw UsageError(fingersmc::cli::refusalLine(finger_sim::simOptionInfos(), report));
 }
 
 finger_sim::TraceRow traceRowOf(const sim::TraceRow& r) {
@@ -164,7 +99,6 @@ finger_sim::TraceRow traceRowOf(const sim::TraceRow& r) {
 int run(int argc, char** argv) {
   CliOptions cli;
   if (finger_sim::parseCommandLine(argc, argv, cli) == finger_sim::ParseOutcome::exit_success) return 0;
-  finger_sim::installInterruptCleanup();
 
   const fingersmc::io::ReferenceData data = fingersmc::io::readReferenceCsv(cli.reference_path);
   const fingersmc::io::ReferenceFit fit = fingersmc::io::fitReference(data, cli.fit_order);
@@ -197,7 +131,9 @@ int run(int argc, char** argv) {
     facts.fault_from_s = fault_from_s;
     facts.rows_written = writer.rows();
     facts.wall_time_s = wall_s;
-    finger_sim::printSummary(std::cout, facts, result, tracking.summary());
+    // With the trace on standard output the summary goes to stderr.
+    finger_sim::printSummary(writer.toStandardOutput() ? std::cerr : std::cout, facts, result,
+                             tracking.summary());
   }
   return 0;
 }
@@ -217,8 +153,6 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     return fail(2, e.what());
   } catch (const fingersmc::io::InputError& e) {
-    return fail(2, e.what());
-  } catch (const finger_sim::OutputPathError& e) {
     return fail(2, e.what());
   } catch (const sim::SimulationError& e) {
     return fail(1, std::string("simulation failed: ") + e.what());

@@ -35,10 +35,11 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
   const fingersmc::sim::ScenarioOptions& o = *facts.options;
   const fingersmc::sim::SolverStats& s = result.stats;
 
-  os << "finger_sim: " << toString(c.controller) << " controller, " << toString(c.integrator) << " plant, "
+  os << "finger_sim: " << fingersmc::cli::controllerName(c.controller) << " controller, "
+     << fingersmc::cli::integratorName(c.integrator) << " plant, "
      << (c.fault_enabled && c.fault_mu_Nm > 0.0
              ? "PIP fault mu " + fmt("%g", c.fault_mu_Nm) + " N m from " + fmt("%g", c.fault_time_s) +
-                   " s (" + toString(c.friction) + ")"
+                   " s (" + fingersmc::cli::frictionName(c.friction) + ")"
              : std::string("no fault"))
      << "\n";
   os << "  reference  " << c.reference_path << ": " << facts.reference_samples << " samples, order-"
@@ -46,18 +47,18 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
      << " deg\n";
   os << "  gains      ";
   switch (c.controller) {
-    case ControllerKind::smc:
+    case fingersmc::sim::ControllerKind::smc:
       os << "lambda " << list3(c.lambda_per_s) << " 1/s, gamma " << list3(c.gamma_per_s) << " 1/s, T "
-         << fmt("%g", c.filter_tau_s) << " s, filter start " << toString(c.init_ueq);
+         << fmt("%g", c.filter_tau_s) << " s, filter start " << filterStartName(c.init_ueq);
       break;
-    case ControllerKind::smc_model:
+    case fingersmc::sim::ControllerKind::smc_model:
       os << "lambda " << list3(o.smc_model.lambda_per_s) << " 1/s, gamma " << list3(o.smc_model.gamma_per_s)
          << " 1/s, boundary layer " << list3(o.smc_model.boundary_layer_rad_s) << " rad/s";
       break;
-    case ControllerKind::ctc:
+    case fingersmc::sim::ControllerKind::ctc:
       os << "Kp " << list3(o.ctc.kp_per_s2) << " 1/s^2, Kd " << list3(o.ctc.kd_per_s) << " 1/s";
       break;
-    case ControllerKind::pid:
+    case fingersmc::sim::ControllerKind::pid:
       os << "Kp " << list3(o.pid.kp_Nm_per_rad) << " N m/rad, Ki " << list3(o.pid.ki_Nm_per_rad_s)
          << " N m/(rad s), Kd " << list3(o.pid.kd_Nms_per_rad) << " N m s/rad, I_max "
          << list3(o.pid.integral_limit_Nm) << " N m, gravity feed-forward "

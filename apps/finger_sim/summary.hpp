@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// finger_sim's summary on stdout (issue 4): tracking errors per joint in
+// finger_sim's summary: tracking errors per joint in
 // degrees (whole run and after the fault), peak tendon forces, solver
 // statistics, wall time and real-time factor.
 #pragma once

@@ -1,10 +1,9 @@
-# finger_sweep: the Monte Carlo robustness sweep (issue 5). Needs the
-# simulator and the reference reader.
+# finger_sweep: the Monte Carlo robustness sweep. Needs the simulator and
+# the reference reader.
 if(NOT TARGET fingersmc::sim OR NOT TARGET fingersmc::io)
   message(STATUS "finger_sweep: skipped (fingersmc::sim or fingersmc::io not built)")
   return()
 endif()
-find_package(CLI11 2.1 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_executable(finger_sweep
@@ -12,10 +11,6 @@ add_executable(finger_sweep
   sweep_options.cpp
   sweep_runner.cpp
   sweep_csv.cpp)
-target_link_libraries(finger_sweep PRIVATE fingersmc::sim fingersmc::io CLI11::CLI11 Threads::Threads fingersmc_warnings fingersmc_cli_text)
-target_compile_definitions(finger_sweep PRIVATE
-  FINGERSMC_VERSION="${PROJECT_VERSION}"
-  # Default reference when run from the build tree; an installed
-  # finger_sweep finds <prefix>/share/fingersmc/ first.
-  FINGERSMC_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(finger_sweep PRIVATE fingersmc::sim fingersmc::io fingersmc_cli Threads::Threads fingersmc_warnings)
+target_compile_definitions(finger_sweep PRIVATE FINGERSMC_VERSION="${PROJECT_VERSION}")
 install(TARGETS finger_sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// finger_sweep: Monte Carlo robustness sweep (issue 5). Draws N scenarios
+// finger_sweep: Monte Carlo robustness sweep. Draws N scenarios
 // from the given ranges by a seed, runs them over threads and writes one
 // CSV summary row per run. Every error is caught here: exit 0 on success,
 // 2 for bad input (one line naming the flag or file:line:field), 1 when
@@ -16,10 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "atomic_output.hpp"
 #include "cli_text.hpp"
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
+#include "library_refusal.hpp"
 #include "sweep_csv.hpp"
 #include "sweep_options.hpp"
 #include "sweep_runner.hpp"
@@ -54,8 +56,13 @@ void validateScenarios(const SweepOptions& options, const fingersmc::PolynomialR
     if (!report.ok()) {
       const std::string field = report[0].field;
       if (field == "controller") {
-        throw UsageError(std::string("--controller: ") + sim::toString(options.controller) + ": " +
-                         report[0].problem);
+        throw UsageError(std::string("--controller: ") + fingersmc::cli::controllerName(options.controller) +
+                         ": " + report[0].problem);
+      }
+      // A field an option sets is named by its flag; the others (a drawn
+      // model out of the library's bounds) by the scenario's field.
+      if (!fingersmc::cli::flagOfField(finger_sweep::sweepOptionInfos(), field).empty()) {
+        throw UsageError(fingersmc::cli::refusalLine(finger_sweep::sweepOptionInfos(), report));
       }
       throw UsageError("the scenario does not validate: " + sim::describe(report));
     }
@@ -71,7 +78,7 @@ void printProgress(long done, long total, double elapsed_s) {
   std::fflush(stderr);
 }
 
-void printSummary(const SweepOptions& o, const std::vector<SweepRow>& rows, double wall_s) {
+void printSummary(std::FILE* to, const SweepOptions& o, const std::vector<SweepRow>& rows, double wall_s) {
   long within = 0, failed = 0;
   std::vector<double> max_err[fingersmc::kJoints];
   for (const SweepRow& r : rows) {
@@ -83,12 +90,12 @@ void printSummary(const SweepOptions& o, const std::vector<SweepRow>& rows, doub
     for (int i = 0; i < fingersmc::kJoints; ++i) max_err[i].push_back(r.summary.max_error_deg(i));
   }
   const double n = static_cast<double>(rows.size());
-  std::printf("finger_sweep: %zu runs of %s (%s, %d threads) in %.2f s (%.1f runs/s)\n", rows.size(),
-              sim::toString(o.controller), finger_sweep::integratorName(o.integrator), o.threads, wall_s,
-              n / wall_s);
-  std::printf("  within the bounds (%g, %g, %g deg): %ld of %zu (%.1f %%); runs that failed: %ld\n",
-              o.bounds_deg(0), o.bounds_deg(1), o.bounds_deg(2), within, rows.size(),
-              100.0 * static_cast<double>(within) / n, failed);
+  std::fprintf(to, "finger_sweep: %zu runs of %s (%s, %d threads) in %.2f s (%.1f runs/s)\n", rows.size(),
+               fingersmc::cli::controllerName(o.controller), fingersmc::cli::integratorName(o.integrator),
+               o.threads, wall_s, n / wall_s);
+  std::fprintf(to, "  within the bounds (%g, %g, %g deg): %ld of %zu (%.1f %%); runs that failed: %ld\n",
+               o.bounds_deg(0), o.bounds_deg(1), o.bounds_deg(2), within, rows.size(),
+               100.0 * static_cast<double>(within) / n, failed);
   const char* names[] = {"MCP", "PIP", "DIP"};
   for (int i = 0; i < fingersmc::kJoints; ++i) {
     std::vector<double>& v = max_err[i];
@@ -97,10 +104,10 @@ void printSummary(const SweepOptions& o, const std::vector<SweepRow>& rows, doub
     auto q = [&v](double p) {
       return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
     };
-    std::printf("  %s max error [deg]: median %.4g, 95th percentile %.4g, worst %.4g\n", names[i], q(0.5),
-                q(0.95), v.back());
+    std::fprintf(to, "  %s max error [deg]: median %.4g, 95th percentile %.4g, worst %.4g\n", names[i],
+                 q(0.5), q(0.95), v.back());
   }
-  std::printf("  wrote %s\n", o.out_path.c_str());
+  std::fprintf(to, "  wrote %s\n", o.out_path.c_str());
 }
 
 int run(int argc, char** argv) {
@@ -108,8 +115,7 @@ int run(int argc, char** argv) {
   if (finger_sweep::parseCommandLine(argc, argv, options) == finger_sweep::ParseOutcome::exit_success)
     return 0;
   // The destination first: an unwritable --out is found before any work.
-  finger_sweep::AtomicOutputFile out;
-  out.open(options.out_path);
+  fingersmc::cli::AtomicOutput out(options.out_path, "--out");
   const fingersmc::io::ReferenceData data = fingersmc::io::readReferenceCsv(options.reference_path);
   const fingersmc::PolynomialReference<double> reference = fingersmc::io::fitReference(data).polynomial;
   validateScenarios(options, reference);
@@ -126,8 +132,10 @@ int run(int argc, char** argv) {
     text += finger_sweep::csvRow(r, options.controller);
     text += '\n';
   }
-  out.commit(text);
-  if (!options.quiet) printSummary(options, rows, wall.count());
+  out.write(text);
+  out.commit();
+  // With the CSV on standard output the summary goes to stderr.
+  if (!options.quiet) printSummary(out.toStandardOutput() ? stderr : stdout, options, rows, wall.count());
   return 0;
 }
 

@@ -1,30 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sweep_csv.hpp"
 
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
-#include <csignal>
-#include <cstring>
-#include <filesystem>
-#include <stdexcept>
-#include <system_error>
 
 namespace finger_sweep {
 namespace {
-
-namespace fs = std::filesystem;
-
-// The temporary file to remove if SIGINT or SIGTERM ends the sweep (Ctrl-C
-// on a long run): a fixed buffer, since a handler may only call
-// async-signal-safe functions (unlink, _exit).
-char g_temp_path[4096] = {0};
-
-extern "C" void removeTempAndExit(int sig) {
-  if (g_temp_path[0] != '\0') ::unlink(g_temp_path);
-  ::_exit(128 + sig);
-}
 
 void put(std::string& s, double v) {
   char buf[32];
@@ -102,55 +82,6 @@ std::string csvRow(const SweepRow& row, fingersmc::sim::ControllerKind controlle
   }
   s.pop_back();  // the last comma
   return s;
-}
-
-AtomicOutputFile::~AtomicOutputFile() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
-    std::remove(temp_path_.c_str());
-  }
-  g_temp_path[0] = '\0';
-}
-
-void AtomicOutputFile::open(const std::string& path) {
-  std::error_code ec;
-  const fs::path p(path);
-  if (fs::is_directory(p, ec)) throw UsageError("--out: '" + path + "' is a directory");
-  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  if (!fs::is_directory(folder, ec)) {
-    throw UsageError("--out: the folder '" + folder.string() + "' does not exist");
-  }
-  path_ = path;
-  temp_path_ = path + ".tmp." + std::to_string(::getpid());
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr) {
-    const int err = errno;
-    throw UsageError("--out: cannot write in '" + folder.string() + "': " + std::strerror(err));
-  }
-  if (temp_path_.size() < sizeof g_temp_path) {
-    std::memcpy(g_temp_path, temp_path_.c_str(), temp_path_.size() + 1);
-    std::signal(SIGINT, removeTempAndExit);
-    std::signal(SIGTERM, removeTempAndExit);
-  }
-}
-
-void AtomicOutputFile::commit(const std::string& text) {
-  const bool written = std::fwrite(text.data(), 1, text.size(), file_) == text.size();
-  const bool flushed = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
-  const int err = errno;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!written || !flushed || !closed) {
-    std::remove(temp_path_.c_str());
-    throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(err));
-  }
-  const bool renamed = std::rename(temp_path_.c_str(), path_.c_str()) == 0;
-  g_temp_path[0] = '\0';  // nothing left to clean up on a signal
-  if (!renamed) {
-    const int rerr = errno;
-    std::remove(temp_path_.c_str());
-    throw std::runtime_error("cannot rename '" + temp_path_ + "' to '" + path_ + "': " + std::strerror(rerr));
-  }
 }
 
 }  // namespace finger_sweep

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The options both command lines share (run length, controller,
+// integrator and its tolerances, reference, output, fault switch, quiet),
+// each declared once as a row builder for either program's options struct,
+// which derives from RunSettings; each program adds them in its order.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "fingersmc/sim/plant.hpp"
+#include "fingersmc/sim/scenario.hpp"
+#include "option_table.hpp"
+
+namespace fingersmc::cli {
+
+/// The settings of a run both programs have, SI units. The defaults are the
+/// library's (the paper scenario, spec 7); tolerances without a value keep
+/// the simulator's own.
+struct RunSettings {
+  std::string reference_path;  ///< resolved: --reference or the shipped data
+  bool reference_given = false;
+  std::string out_path;  ///< the program sets its default
+  double duration_s = sim::ScenarioOptions{}.duration_s;
+  double dt_s = sim::ScenarioOptions{}.dt_s;
+  sim::ControllerKind controller = sim::ScenarioOptions{}.controller;
+  sim::Integrator integrator = sim::PlantOptions{}.integrator;
+  std::optional<double> rtol;  ///< empty: sim::PlantOptions' default
+  std::optional<double> atol;  ///< empty: sim::PlantOptions' default
+  int erk_fixed_steps = sim::PlantOptions{}.erk_fixed_steps_per_sample;  ///< 0: adaptive
+  bool fault_enabled = true;                                             ///< false with --no-fault
+  bool quiet = false;                                                    ///< no summary
+};
+
+// The names of the library's enums on the command line. Local tables, to be
+// replaced by the library's own name tables (plant.hpp for the integrator,
+// the controller registry for the controllers) once they exist.
+const ChoiceTable<sim::ControllerKind>& controllerChoices();
+const ChoiceTable<sim::Integrator>& integratorChoices();
+const ChoiceTable<sim::FrictionModel>& frictionChoices();
+
+/// "smc", "erk": a value's name as on the command line.
+inline const char* controllerName(sim::ControllerKind k) { return choiceName(controllerChoices(), k); }
+inline const char* integratorName(sim::Integrator i) { return choiceName(integratorChoices(), i); }
+inline const char* frictionName(sim::FrictionModel f) { return choiceName(frictionChoices(), f); }
+
+/// Refuses --no-fault given with --fault-mu or --fault-time at the same
+/// level (both on the command line, or both in one file).
+void refuseFaultConflict(const RawValues& level);
+
+/// What --controller's help says of each controller.
+std::string controllerHelp();
+
+/// The relative tolerance's domain: the simulator's (PlantOptions::validate).
+Domain rtolDomain();
+
+// The shared rows, for a Target derived from RunSettings; each program
+// adds them in its --help order.
+
+template <class T>
+Option<T> referenceOption() {
+  Option<T> o =
+      pathOption<T>("reference", member(&RunSettings::reference_path))
+          .summary("Reference CSV (t_s,mcp_deg,pip_deg,dip_deg; data/README.md), fitted by a polynomial")
+          .defaultText("the shipped index_finger_closing.csv (see DEFAULT REFERENCE below)")
+          .example("\"index_finger_closing.csv\"")
+          .fields({"reference"});
+  o.apply = [](const RawValue& r, T& t) {
+    if (trimmed(r.text).empty()) fail(r.source, "expected a file name (got an empty value)");
+    t.reference_path = r.text;
+    t.reference_given = true;
+  };
+  return o;
+}
+
+template <class T>
+Option<T> durationOption() {
+  return numberOption<T>("duration", "S", member(&RunSettings::duration_s), Domain::positive())
+      .summary("Simulated time")
+      .unit("s")
+      .note("the last data sample, spec 7")
+      .fields({"duration_s"});
+}
+
+template <class T>
+Option<T> dtOption() {
+  return numberOption<T>("dt", "S", member(&RunSettings::dt_s), Domain::positive())
+      .summary("Control sampling time")
+      .unit("s")
+      .detail(", at most the duration")
+      .note("1 kHz, spec 7")
+      .fields({"dt_s", "smc.dt_s", "smc_model.dt_s", "ctc.dt_s", "pid.dt_s"});
+}
+
+template <class T>
+Option<T> controllerOption() {
+  return choiceOption<T>("controller", controllerChoices(), member(&RunSettings::controller))
+      .group(Group::controller)
+      .summary("The controller in the loop: " + controllerHelp())
+      .fields({"controller"});
+}
+
+template <class T>
+Option<T> integratorOption() {
+  return choiceOption<T>("integrator", integratorChoices(), member(&RunSettings::integrator))
+      .group(Group::plant)
+      .summary("Plant integrator: CVODE (the reference path) or ARKODE ERKStep Dormand-Prince (fast)")
+      .fields({"plant.integrator"});
+}
+
+/// --rtol or --atol: the simulator's default (sim::PlantOptions) unless given.
+template <class T>
+Option<T> toleranceOption(const char* key, const char* metavar, std::optional<double> RunSettings::*m,
+                          const Domain& d, double library_default) {
+  return numberOption<T>(key, metavar, member(m), d)
+      .group(Group::plant)
+      .defaultText(compactNumber(library_default))
+      .note("sim::PlantOptions")
+      .example(compactNumber(library_default));
+}
+
+template <class T>
+Option<T> rtolOption() {
+  return toleranceOption<T>("rtol", "R", &RunSettings::rtol, rtolDomain(), sim::PlantOptions{}.rtol)
+      .summary("Relative tolerance of the integrator")
+      .fields({"plant.rtol"});
+}
+
+template <class T>
+Option<T> atolOption() {
+  return toleranceOption<T>("atol", "A", &RunSettings::atol, Domain::positive(), sim::PlantOptions{}.atol)
+      .summary("Absolute tolerance of the integrator")
+      .unit("rad, rad/s")
+      .fields({"plant.atol"});
+}
+
+template <class T>
+Option<T> erkStepsOption() {
+  return wholeOption<T>("erk-steps", "N", member(&RunSettings::erk_fixed_steps), 0,
+                        sim::kMaxErkFixedStepsPerSample)
+      .group(Group::plant)
+      .integrators({"erk"})
+      .summary(
+          "N fixed, equal steps per sample instead of adaptive ones (no error control: rtol and atol "
+          "are not used; docs/performance.md compares cost and accuracy)")
+      .detail("; 0: adaptive")
+      .fields({"plant.erk_fixed_steps_per_sample"});
+}
+
+template <class T>
+Option<T> noFaultOption() {
+  return switchOption<T>("no-fault", member(&RunSettings::fault_enabled), true)
+      .group(Group::fault)
+      .summary("Run without the PIP fault (conflicts with --fault-mu and --fault-time)")
+      .fields({"plant.fault.enabled"});
+}
+
+/// --out: `what` says what the file holds.
+template <class T>
+Option<T> outOption(const std::string& what) {
+  return pathOption<T>("out", member(&RunSettings::out_path))
+      .group(Group::output)
+      .summary(what + "; - writes it to standard output (the summary then goes to stderr)");
+}
+
+template <class T>
+Option<T> quietOption() {
+  return switchOption<T>("quiet", member(&RunSettings::quiet))
+      .group(Group::output)
+      .summary("Print no summary (errors still go to stderr)");
+}
+
+}  // namespace fingersmc::cli
