@@ -18,7 +18,7 @@ endfunction()
 
 # Each area keeps its tests in its own file, so that work on one area does
 # not touch another's.
-foreach(area IN ITEMS trig core controller reference c_api embedded sim cli packaging reliability format)
+foreach(area IN ITEMS trig core controller reference c_api embedded sim cli_common cli packaging reliability format)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

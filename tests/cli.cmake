@@ -1,6 +1,8 @@
-# finger_sim end to end through its real command line (issue 4): the paper
-# scenario's maxima and trace format, --help, each flag's effect, config
-# files, exit codes with nothing partial left behind, and the plot script.
+# finger_sim (and finger_sweep where they share behaviour) end to end
+# through the real command line: the paper scenario's maxima and trace
+# format, --help, each flag's effect, config files, exit codes with nothing
+# partial left behind, the plot script, and the fuzz inputs generated from
+# the option table. One script per group, sharing tests/cli/cli_support.py.
 if(NOT TARGET finger_sim)
   return()
 endif()
@@ -27,22 +29,36 @@ foreach(pair IN ITEMS "smc-model:model_sliding_mode.hpp" "ctc:computed_torque.hp
 endforeach()
 string(REPLACE ";" "," _cli_controllers "${_cli_controllers}")
 
+set(_cli_sweep_arg "")
+if(TARGET finger_sweep)
+  set(_cli_sweep_arg --sweep $<TARGET_FILE:finger_sweep>)
+endif()
 foreach(group IN ITEMS defaults help effects gains config errors)
   add_test(NAME cli_${group}
-    COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py
+    COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_${group}.py
             --exe $<TARGET_FILE:finger_sim> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_work
-            --group ${group} --controllers ${_cli_controllers})
+            --group ${group} --controllers ${_cli_controllers} --source-dir ${PROJECT_SOURCE_DIR}
+            ${_cli_sweep_arg})
   set_tests_properties(cli_${group} PROPERTIES LABELS "cli" TIMEOUT 300)
 endforeach()
+
+# The fuzz dictionary and all_keys.toml are generated from finger_sim's
+# option table (finger_sim --list-keys dict|toml): a new option must be in them.
+add_test(NAME cli_fuzz_corpus_current
+  COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_generated_corpus.py
+          --exe $<TARGET_FILE:finger_sim>
+          --dict ${CMAKE_CURRENT_SOURCE_DIR}/reliability/corpus/config_file.dict
+          --toml ${CMAKE_CURRENT_SOURCE_DIR}/reliability/corpus/config_file/all_keys.toml)
+set_tests_properties(cli_fuzz_corpus_current PROPERTIES LABELS "cli" TIMEOUT 60)
 
 # The figures need Debian's matplotlib; without it the test is not added.
 execute_process(COMMAND ${FINGERSMC_SYSTEM_PYTHON} -c "import matplotlib, numpy"
                 RESULT_VARIABLE _cli_has_matplotlib OUTPUT_QUIET ERROR_QUIET)
 if(_cli_has_matplotlib EQUAL 0)
   add_test(NAME cli_plots
-    COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py
+    COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_plots.py
             --exe $<TARGET_FILE:finger_sim> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_work
-            --group plots --plot ${PROJECT_SOURCE_DIR}/scripts/plot_trace.py)
+            --group plots --plot ${PROJECT_SOURCE_DIR}/scripts/plot_trace.py --source-dir ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_plots PROPERTIES LABELS "cli" TIMEOUT 300)
 else()
   message(WARNING "cli_plots not added: ${FINGERSMC_SYSTEM_PYTHON} lacks matplotlib/numpy (scripts/install-deps.sh)")

@@ -124,9 +124,24 @@ std::string listKeys(const ProgramText& program, const std::vector<OptionInfo>& 
     return out;
   }
   if (format == "toml") {
+    // A key that does not apply to the default controller or integrator is
+    // commented out, so that the file parses and a mutation enables it.
+    auto defaultOf = [&options](const char* key) {
+      for (const OptionInfo& o : options) {
+        if (o.key == key) return o.default_text;
+      }
+      return std::string();
+    };
+    auto has = [](const std::vector<std::string>& v, const std::string& n) {
+      return v.empty() || std::find(v.begin(), v.end(), n) != v.end();
+    };
+    const std::string controller = defaultOf("controller");
+    const std::string integrator = defaultOf("integrator");
     out = "# Every key of " + program.name + "'s config file with its default (" + origin + ")\n";
     for (const OptionInfo& o : options) {
-      if (!o.example.empty()) out += o.key + " = " + o.example + "\n";
+      if (o.example.empty()) continue;
+      const bool applies = has(o.controllers, controller) && has(o.integrators, integrator);
+      out += (applies ? "" : "# ") + o.key + " = " + o.example + "\n";
     }
     return out;
   }
