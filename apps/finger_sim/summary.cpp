@@ -27,25 +27,7 @@ void row(std::ostream& os, const char* label, const fingersmc::JointVector<doubl
   os << buf;
 }
 
-}  // namespace
-
-void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim::ScenarioResult& result,
-                  const fingersmc::sim::TrackingSummary& tracking) {
-  const CliOptions& c = *facts.cli;
-  const fingersmc::sim::ScenarioOptions& o = *facts.options;
-  const fingersmc::sim::SolverStats& s = result.stats;
-
-  os << "finger_sim: " << fingersmc::cli::controllerName(c.controller) << " controller, "
-     << fingersmc::cli::integratorName(c.integrator) << " plant, "
-     << (c.fault_enabled && c.fault_mu_Nm > 0.0
-             ? "PIP fault mu " + fmt("%g", c.fault_mu_Nm) + " N m from " + fmt("%g", c.fault_time_s) +
-                   " s (" + fingersmc::cli::frictionName(c.friction) + ")"
-             : std::string("no fault"))
-     << "\n";
-  os << "  reference  " << c.reference_path << ": " << facts.reference_samples << " samples, order-"
-     << c.fit_order << " fit, RMS residual " << list3(facts.fit_rms_residual_rad * kRadToDeg, "%.3f")
-     << " deg\n";
-  os << "  gains      ";
+void printGains(std::ostream& os, const CliOptions& c, const fingersmc::sim::ScenarioOptions& o) {
   switch (c.controller) {
     case fingersmc::sim::ControllerKind::smc:
       os << "lambda " << list3(c.lambda_per_s) << " 1/s, gamma " << list3(c.gamma_per_s) << " 1/s, T "
@@ -65,6 +47,28 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
          << (o.pid.gravity_feedforward ? "on" : "off");
       break;
   }
+}
+
+}  // namespace
+
+void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim::ScenarioResult& result,
+                  const fingersmc::sim::TrackingSummary& tracking) {
+  const CliOptions& c = *facts.cli;
+  const fingersmc::sim::ScenarioOptions& o = *facts.options;
+  const fingersmc::sim::SolverStats& s = result.stats;
+
+  os << "finger_sim: " << fingersmc::cli::controllerName(c.controller) << " controller, "
+     << fingersmc::cli::integratorName(c.integrator) << " plant, "
+     << (c.fault_enabled && c.fault_mu_Nm > 0.0
+             ? "PIP fault mu " + fmt("%g", c.fault_mu_Nm) + " N m from " + fmt("%g", c.fault_time_s) +
+                   " s (" + fingersmc::cli::frictionName(c.friction) + ")"
+             : std::string("no fault"))
+     << "\n";
+  os << "  reference  " << c.reference_path << ": " << facts.reference_samples << " samples, order-"
+     << c.fit_order << " fit, RMS residual " << list3(facts.fit_rms_residual_rad * kRadToDeg, "%.3f")
+     << " deg\n";
+  os << "  gains      ";
+  printGains(os, c, o);
   os << ", model scale " << fmt("%g", c.model_scale) << "\n";
   const std::string accuracy =
       o.plant.erk_fixed_steps_per_sample > 0

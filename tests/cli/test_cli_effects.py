@@ -17,9 +17,15 @@ def group_effects(controllers):
     base = trace_of([], "eff_base")
     if base is None:
         return
-    _, _, b, _ = base
-    e_base = max_errors_deg(b)
+    b = base[2]
+    effects_of_run_and_fault(b)
+    effects_of_smc(b)
+    effects_of_plant_and_output(b, controllers)
 
+
+def effects_of_run_and_fault(b):
+    """--out, --duration, --dt and the fault flags, against the default run b."""
+    e_base = max_errors_deg(b)
     # --out writes there, and nowhere else.
     d = fresh_dir("eff_out")
     os.makedirs(os.path.join(d, "sub"))
@@ -65,6 +71,11 @@ def group_effects(controllers):
     check(all(abs(a - b) < 0.01 for a, b in zip(e, e_base)), f"--friction tanh maxima {e} near exact {e_base}")
     check(c["tau_fault_2"] != b["tau_fault_2"], "--friction tanh changes the fault torque")
 
+
+
+def effects_of_smc(b):
+    """The paper controller's flags and the model and gravity, against the default run b."""
+    e_base = max_errors_deg(b)
     # --lambda L1,L2,L3: after the data (t > 0.96 s) the reference holds
     # (th_r' = 0, spec 6), so sigma = lambda e - omega exactly (1e-9 rel: a
     # sum of two rounded products).
@@ -117,6 +128,10 @@ def group_effects(controllers):
         G = S.gravity_torque([c[f"theta_{j}"][0] for j in (1, 2, 3)], g=(9.81, 0.0))
         check(all(abs(c[f"u_eq_hat_{j + 1}"][0] - G[j]) <= 1e-12 * abs(G[j]) for j in range(3)),
               "--gravity 9.81,0: u_eq_hat(0) = G(theta(0)) with that gravity")
+
+
+def effects_of_plant_and_output(b, controllers):
+    """The integrator, its tolerances, the reference, --quiet and --controller."""
     # --integrator erk agrees with cvode (1e-6 rad: both at rtol 1e-8 on ~2 rad).
     d = fresh_dir("eff_erk")
     rc, out, _ = run(["--integrator", "erk"], cwd=d, expect=0)

@@ -29,8 +29,21 @@ def group_errors():
         f.write(bytes(range(256)) * 8)
     with open(os.path.join(d, "backwards.csv"), "w") as f:
         f.write("t_s,mcp_deg,pip_deg,dip_deg\n" + "".join(f"{0.9 - 0.08 * k},1,2,3\n" for k in range(10)))
-    # (arguments, text the one line must contain)
-    bad = [
+    before = sorted(os.listdir(d))
+    for args, want in bad_arguments():
+        rc, out, err = run(args, cwd=d)
+        one_line = err.count("\n") == 1 and err.startswith("finger_sim: ")
+        check(rc == 2 and one_line and want in err,
+              f"{args}: exit 2 with one line containing {want!r} (rc {rc}: {err!r})")
+        check(out == "", f"{args}: nothing on stdout (got {out[:60]!r})")
+        check(sorted(os.listdir(d)) == before, f"{args}: no file appeared ({sorted(os.listdir(d))})")
+        check(open(keep).read() == "earlier result\n", f"{args}: the earlier trace is untouched")
+    failed_and_interrupted_runs(d, before, keep)
+
+
+def bad_arguments():
+    """(arguments, text the one line must contain) of each bad command line."""
+    return [
         (["--dt", "-1"], "--dt: must be positive (got -1)"),
         (["--dt", "0"], "--dt: must be positive"),
         (["--dt", "nan"], "--dt: must be a finite number"),
@@ -94,15 +107,11 @@ def group_errors():
         (["--controller", "pid", "--pid-ki", "1,-1,2"], "--pid-ki: value 2 must not be negative"),
         (["--controller", "pid", "--pid-integral-limit", "nan"], "--pid-integral-limit: must be a finite number"),
     ]
-    before = sorted(os.listdir(d))
-    for args, want in bad:
-        rc, out, err = run(args, cwd=d)
-        one_line = err.count("\n") == 1 and err.startswith("finger_sim: ")
-        check(rc == 2 and one_line and want in err,
-              f"{args}: exit 2 with one line containing {want!r} (rc {rc}: {err!r})")
-        check(out == "", f"{args}: nothing on stdout (got {out[:60]!r})")
-        check(sorted(os.listdir(d)) == before, f"{args}: no file appeared ({sorted(os.listdir(d))})")
-        check(open(keep).read() == "earlier result\n", f"{args}: the earlier trace is untouched")
+
+
+def failed_and_interrupted_runs(d, before, keep):
+    """A failed simulation, an interrupted run and a successful one, in the
+    folder d (its files: before) with an earlier trace keep."""
     # Simulation failure: exit 1, one line, nothing partial, nothing destroyed.
     # (Gamma 1e6 makes the sampled loop explode; CVODE stops with CV_TOO_MUCH_WORK.)
     rc, out, err = run(["--gamma", "1e6"], cwd=d)

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: finger_sim's --config reader (issue 5). The reader is
-// not callable on text (it lives inside parseCommandLine and reads a
-// path), so each input is written to a file and parsed as
-// `finger_sim --config FILE`. Any input must give options or a UsageError;
+// libFuzzer target: finger_sim's --config reader. The reader takes a path
+// and its values are checked by finger_sim's option table, so each input
+// is written to a file and parsed as `finger_sim --config FILE`. Any input must give options or a UsageError;
 // any other exception, a crash or a sanitizer report is a finding.
 #include <unistd.h>
 
@@ -48,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const finger_sim::ParseOutcome outcome = finger_sim::parseCommandLine(3, argv, options);
     if (outcome != finger_sim::ParseOutcome::run) fail("a config file asked for --help or --version", "");
-    // Accepted options are in their domains (the checks of cli_options.cpp).
+    // Accepted options are in their domains (the option table's checks).
     if (!(options.dt_s > 0.0) || !(options.duration_s > 0.0) || options.dt_s > options.duration_s)
       fail("accepted a bad dt or duration", "");
     if (!(options.duration_s / options.dt_s <= static_cast<double>(finger_sim::kMaxSamples)))
@@ -60,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (options.fit_order < 0 || options.fit_order > 10) fail("accepted a bad fit order", "");
   } catch (const finger_sim::UsageError& e) {
     const std::string_view msg = e.what();
-    // One line naming the place (issue 5): file:line or the flag.
+    // One line naming the place: file:line or the flag.
     if (msg.find('\n') != std::string_view::npos) fail("UsageError spans several lines", e.what());
     if (msg.find(path) == std::string_view::npos && msg.substr(0, 2) != "--")
       fail("UsageError names neither the file nor a flag", e.what());
