@@ -3,14 +3,6 @@
 
 namespace fingersmc::cli {
 
-const ChoiceTable<sim::ControllerKind>& controllerChoices() {
-  static const ChoiceTable<sim::ControllerKind> table = {{"smc", sim::ControllerKind::smc},
-                                                         {"smc-model", sim::ControllerKind::smc_model},
-                                                         {"ctc", sim::ControllerKind::ctc},
-                                                         {"pid", sim::ControllerKind::pid}};
-  return table;
-}
-
 const ChoiceTable<sim::Integrator>& integratorChoices() {
   static const ChoiceTable<sim::Integrator> table = {{"cvode", sim::Integrator::cvode},
                                                      {"erk", sim::Integrator::erk}};
@@ -21,11 +13,6 @@ const ChoiceTable<sim::FrictionModel>& frictionChoices() {
   static const ChoiceTable<sim::FrictionModel> table = {{"exact", sim::FrictionModel::exact},
                                                         {"tanh", sim::FrictionModel::tanh}};
   return table;
-}
-
-std::string controllerHelp() {
-  return "smc: the paper's SMC (spec 5); smc-model: SMC with the computed equivalent control (paper eqs. "
-         "12-14); ctc: computed-torque PD; pid: independent-joint PID with gravity feed-forward";
 }
 
 void refuseFaultConflict(const RawValues& level) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "controller_options.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/sim/scenario.hpp"
 #include "option_table.hpp"
@@ -23,7 +24,8 @@ struct RunSettings {
   std::string out_path;  ///< the program sets its default
   double duration_s = sim::ScenarioOptions{}.duration_s;
   double dt_s = sim::ScenarioOptions{}.dt_s;
-  sim::ControllerKind controller = sim::ScenarioOptions{}.controller;
+  sim::ControllerOptions
+      controller{};  ///< the controller and its gains (the registry's first: the paper's SMC)
   sim::Integrator integrator = sim::PlantOptions{}.integrator;
   std::optional<double> rtol;  ///< empty: sim::PlantOptions' default
   std::optional<double> atol;  ///< empty: sim::PlantOptions' default
@@ -32,24 +34,18 @@ struct RunSettings {
   bool quiet = false;                                                    ///< no summary
 };
 
-// The names of the library's enums on the command line. Local tables, to be
-// replaced by the library's own name tables (plant.hpp for the integrator,
-// the controller registry for the controllers) once they exist.
-const ChoiceTable<sim::ControllerKind>& controllerChoices();
+// The names of the plant's enums on the command line. Local tables, to be
+// replaced by plant.hpp's own name table once it has one.
 const ChoiceTable<sim::Integrator>& integratorChoices();
 const ChoiceTable<sim::FrictionModel>& frictionChoices();
 
-/// "smc", "erk": a value's name as on the command line.
-inline const char* controllerName(sim::ControllerKind k) { return choiceName(controllerChoices(), k); }
+/// "erk", "tanh": a value's name as on the command line.
 inline const char* integratorName(sim::Integrator i) { return choiceName(integratorChoices(), i); }
 inline const char* frictionName(sim::FrictionModel f) { return choiceName(frictionChoices(), f); }
 
 /// Refuses --no-fault given with --fault-mu or --fault-time at the same
 /// level (both on the command line, or both in one file).
 void refuseFaultConflict(const RawValues& level);
-
-/// What --controller's help says of each controller.
-std::string controllerHelp();
 
 /// The relative tolerance's domain: the simulator's (PlantOptions::validate).
 Domain rtolDomain();
@@ -90,14 +86,6 @@ Option<T> dtOption() {
       .detail(", at most the duration")
       .note("1 kHz, spec 7")
       .fields({"dt_s", "smc.dt_s", "smc_model.dt_s", "ctc.dt_s", "pid.dt_s"});
-}
-
-template <class T>
-Option<T> controllerOption() {
-  return choiceOption<T>("controller", controllerChoices(), member(&RunSettings::controller))
-      .group(Group::controller)
-      .summary("The controller in the loop: " + controllerHelp())
-      .fields({"controller"});
 }
 
 template <class T>

@@ -8,12 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "fingersmc/computed_torque.hpp"
 #include "fingersmc/io/reference_fit.hpp"
-#include "fingersmc/model_sliding_mode.hpp"
 #include "fingersmc/params.hpp"
-#include "fingersmc/pid.hpp"
-#include "fingersmc/sliding_mode.hpp"
 #include "fingersmc/types.hpp"
 #include "option_parser.hpp"
 #include "option_table.hpp"
@@ -30,30 +26,14 @@ using fingersmc::cli::UsageError;
 struct CliOptions : fingersmc::cli::RunSettings {
   CliOptions() { out_path = "finger_sim.csv"; }
 
-  using Smc = fingersmc::SlidingModeController<double>;
-  using SmcModel = fingersmc::ModelSlidingModeController<double>;
-  using Ctc = fingersmc::ComputedTorqueController<double>;
-  using Pid = fingersmc::PidController<double>;
-
-  fingersmc::JointVector<double> lambda_per_s = Smc::Options{}.lambda_per_s;
-  fingersmc::JointVector<double> gamma_per_s = Smc::Options{}.gamma_per_s;
-  double filter_tau_s = Smc::Options{}.filter_tau_s;
-  fingersmc::FilterStart init_ueq = Smc::Options{}.filter_start;
+  // The controller and its gains are RunSettings::controller (the
+  // registry's Options, set by the generated gain options).
   double fault_mu_Nm = fingersmc::sim::FaultOptions{}.mu_Nm;
   double fault_time_s = fingersmc::sim::FaultOptions{}.time_s;
   fingersmc::sim::FrictionModel friction = fingersmc::sim::FaultOptions{}.model;
   double model_scale =
       fingersmc::sim::ScenarioOptions{}.model_scale;  ///< controller's masses and inertias times this
   fingersmc::Vector2<double> gravity_mps2 = fingersmc::Params<double>{}.gravity_mps2;
-  // The baselines' gains (--boundary-layer, --ctc-*, --pid-*).
-  fingersmc::JointVector<double> boundary_layer_rad_s = SmcModel::Options{}.boundary_layer_rad_s;
-  fingersmc::JointVector<double> ctc_kp_per_s2 = Ctc::Options{}.kp_per_s2;
-  fingersmc::JointVector<double> ctc_kd_per_s = Ctc::Options{}.kd_per_s;
-  fingersmc::JointVector<double> pid_kp_Nm_per_rad = Pid::Options{}.kp_Nm_per_rad;
-  fingersmc::JointVector<double> pid_ki_Nm_per_rad_s = Pid::Options{}.ki_Nm_per_rad_s;
-  fingersmc::JointVector<double> pid_kd_Nms_per_rad = Pid::Options{}.kd_Nms_per_rad;
-  fingersmc::JointVector<double> pid_integral_limit_Nm = Pid::Options{}.integral_limit_Nm;
-  bool pid_gravity_feedforward = Pid::Options{}.gravity_feedforward;
   int fit_order = fingersmc::io::kDefaultFitOrder;  ///< paper section 4
   std::string config_path;                          ///< the --config file, if any
 };
@@ -70,9 +50,6 @@ const fingersmc::cli::OptionTable<CliOptions>& simOptionTable();
 /// The options' infos with their defaults (for --help, the config reader
 /// and the flag of a library field).
 const std::vector<fingersmc::cli::OptionInfo>& simOptionInfos();
-
-/// "gravity" / "zero", as on the command line.
-const char* filterStartName(fingersmc::FilterStart s);
 
 /// Parses argv (and the --config file it names). On --help, --version or
 /// --list-keys the text is printed to stdout and exit_success returned.

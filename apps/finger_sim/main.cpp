@@ -35,23 +35,7 @@ sim::ScenarioOptions scenarioOf(const CliOptions& c,
   o.duration_s = c.duration_s;
   o.dt_s = c.dt_s;
   o.max_samples = finger_sim::kMaxSamples;
-  o.controller = c.controller;
-  o.smc.lambda_per_s = c.lambda_per_s;
-  o.smc.gamma_per_s = c.gamma_per_s;
-  o.smc.filter_tau_s = c.filter_tau_s;
-  o.smc.filter_start = c.init_ueq;
-  // The model-based SMC shares the paper controller's Lambda and Gamma
-  // (the parser refuses these flags for ctc and pid).
-  o.smc_model.lambda_per_s = c.lambda_per_s;
-  o.smc_model.gamma_per_s = c.gamma_per_s;
-  o.smc_model.boundary_layer_rad_s = c.boundary_layer_rad_s;
-  o.ctc.kp_per_s2 = c.ctc_kp_per_s2;
-  o.ctc.kd_per_s = c.ctc_kd_per_s;
-  o.pid.kp_Nm_per_rad = c.pid_kp_Nm_per_rad;
-  o.pid.ki_Nm_per_rad_s = c.pid_ki_Nm_per_rad_s;
-  o.pid.kd_Nms_per_rad = c.pid_kd_Nms_per_rad;
-  o.pid.integral_limit_Nm = c.pid_integral_limit_Nm;
-  o.pid.gravity_feedforward = c.pid_gravity_feedforward;
+  o.controller = c.controller;  // its gains set by the generated gain options
   o.model_scale = c.model_scale;
   // The controller's model copies the plant's (spec 7), gravity included.
   o.plant.params.gravity_mps2 = c.gravity_mps2;

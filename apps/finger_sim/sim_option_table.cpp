@@ -13,22 +13,6 @@ using cli::Group;
 using cli::member;
 using Option = cli::Option<CliOptions>;
 
-const cli::ChoiceTable<fingersmc::FilterStart>& filterStartChoices() {
-  static const cli::ChoiceTable<fingersmc::FilterStart> table = {{"gravity", fingersmc::FilterStart::gravity},
-                                                                 {"zero", fingersmc::FilterStart::zero}};
-  return table;
-}
-
-/// A gain of one controller (one value or one per joint).
-Option gain(const char* key, const char* metavar, fingersmc::JointVector<double> CliOptions::*m,
-            const Domain& d, const char* controller, const char* field, const char* header) {
-  return cli::jointOption<CliOptions>(key, metavar, member(m), d)
-      .group(Group::controller)
-      .controllers({controller})
-      .fields({field})
-      .note(header);
-}
-
 void addRunRows(cli::OptionTable<CliOptions>& t) {
   t.add(cli::referenceOption<CliOptions>());
   t.add(cli::durationOption<CliOptions>());
@@ -40,77 +24,9 @@ void addRunRows(cli::OptionTable<CliOptions>& t) {
             .fields({"reference.order"}));
 }
 
-void addSmcRows(cli::OptionTable<CliOptions>& t) {
+void addControllerRows(cli::OptionTable<CliOptions>& t) {
   t.add(cli::controllerOption<CliOptions>());
-  t.add(cli::jointOption<CliOptions>("lambda", "L|L1,L2,L3", member(&CliOptions::lambda_per_s),
-                                     Domain::positive())
-            .group(Group::controller)
-            .controllers({"smc", "smc-model"})
-            .summary("Sliding-surface slopes Lambda")
-            .unit("1/s")
-            .note("spec 7")
-            .fields({"smc.lambda_per_s", "smc_model.lambda_per_s"}));
-  t.add(cli::jointOption<CliOptions>("gamma", "G|G1,G2,G3", member(&CliOptions::gamma_per_s),
-                                     Domain::positive())
-            .group(Group::controller)
-            .controllers({"smc", "smc-model"})
-            .summary("Reaching gains Gamma")
-            .unit("1/s")
-            .note("paper Table 2")
-            .fields({"smc.gamma_per_s", "smc_model.gamma_per_s"}));
-  t.add(cli::numberOption<CliOptions>("filter-tau", "S", member(&CliOptions::filter_tau_s),
-                                      Domain::nonNegative())
-            .group(Group::controller)
-            .controllers({"smc"})
-            .summary("Time constant T of the equivalent-control filter")
-            .unit("s")
-            .detail(" (0: no filtering)")
-            .note("paper Table 2")
-            .fields({"smc.filter_tau_s"}));
-  t.add(
-      cli::choiceOption<CliOptions>("init-ueq", filterStartChoices(), member(&CliOptions::init_ueq))
-          .group(Group::controller)
-          .controllers({"smc"})
-          .summary("Start of the filter state u_eq_hat and u_-1: G(theta(0)) of the controller's model, or 0")
-          .note("spec 7")
-          .fields({"smc.filter_start"}));
-}
-
-void addBaselineRows(cli::OptionTable<CliOptions>& t) {
-  const Domain pos = Domain::positive();
-  const Domain nonneg = Domain::nonNegative();
-  t.add(gain("boundary-layer", "PHI|P1,P2,P3", &CliOptions::boundary_layer_rad_s, pos, "smc-model",
-             "smc_model.boundary_layer_rad_s", "model_sliding_mode.hpp")
-            .summary("Boundary-layer widths Phi on sigma (paper eq. 14)")
-            .unit("rad/s"));
-  t.add(gain("ctc-kp", "KP|KP1,KP2,KP3", &CliOptions::ctc_kp_per_s2, pos, "ctc", "ctc.kp_per_s2",
-             "computed_torque.hpp")
-            .summary("Stiffness Kp of the error dynamics")
-            .unit("1/s^2"));
-  t.add(gain("ctc-kd", "KD|KD1,KD2,KD3", &CliOptions::ctc_kd_per_s, pos, "ctc", "ctc.kd_per_s",
-             "computed_torque.hpp")
-            .summary("Damping Kd of the error dynamics")
-            .unit("1/s"));
-  t.add(gain("pid-kp", "KP|KP1,KP2,KP3", &CliOptions::pid_kp_Nm_per_rad, nonneg, "pid", "pid.kp_Nm_per_rad",
-             "pid.hpp")
-            .summary("Proportional gains Kp")
-            .unit("N m/rad"));
-  t.add(gain("pid-ki", "KI|KI1,KI2,KI3", &CliOptions::pid_ki_Nm_per_rad_s, nonneg, "pid",
-             "pid.ki_Nm_per_rad_s", "pid.hpp")
-            .summary("Integral gains Ki")
-            .unit("N m/(rad s)"));
-  t.add(gain("pid-kd", "KD|KD1,KD2,KD3", &CliOptions::pid_kd_Nms_per_rad, nonneg, "pid", "pid.kd_Nms_per_rad",
-             "pid.hpp")
-            .summary("Derivative gains Kd on the error rate")
-            .unit("N m s/rad"));
-  t.add(gain("pid-integral-limit", "I|I1,I2,I3", &CliOptions::pid_integral_limit_Nm, nonneg, "pid",
-             "pid.integral_limit_Nm", "pid.hpp")
-            .summary("Bound on the integral torque |I_k| (anti-windup clamp)")
-            .unit("N m"));
-  t.add(cli::switchOption<CliOptions>("pid-no-gravity-ff", member(&CliOptions::pid_gravity_feedforward), true)
-            .group(Group::controller)
-            .controllers({"pid"})
-            .summary("No gravity feed-forward G(theta) of the controller's model"));
+  cli::addControllerGainRows(t);
   t.add(
       cli::numberOption<CliOptions>("model-scale", "K", member(&CliOptions::model_scale), Domain::positive())
           .group(Group::controller)
@@ -173,8 +89,7 @@ void addFaultRows(cli::OptionTable<CliOptions>& t) {
 cli::OptionTable<CliOptions> makeTable() {
   cli::OptionTable<CliOptions> t;
   addRunRows(t);
-  addSmcRows(t);
-  addBaselineRows(t);
+  addControllerRows(t);
   addPlantRows(t);
   addFaultRows(t);
   t.add(cli::outOption<CliOptions>("Trace CSV to write, one row per control sample"));
@@ -193,7 +108,5 @@ const std::vector<cli::OptionInfo>& simOptionInfos() {
   static const std::vector<cli::OptionInfo> infos = simOptionTable().infos(CliOptions{});
   return infos;
 }
-
-const char* filterStartName(fingersmc::FilterStart s) { return cli::choiceName(filterStartChoices(), s); }
 
 }  // namespace finger_sim
