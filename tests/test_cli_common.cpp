@@ -13,8 +13,12 @@
 #include <sstream>
 #include <string>
 
+#include <algorithm>
+#include <variant>
+
 #include "atomic_output.hpp"
 #include "config_file.hpp"
+#include "controller_options.hpp"
 #include "help_layout.hpp"
 #include "option_parser.hpp"
 #include "option_table.hpp"
@@ -291,4 +295,69 @@ TEST_CASE("atomic output: nothing at the destination until commit, an earlier fi
   cli::AtomicOutput to_stdout("-", "--out");
   CHECK(to_stdout.toStandardOutput());
   CHECK(to_stdout.temporaryPath().empty());
+}
+
+namespace {
+
+struct RunLike {
+  fingersmc::sim::ControllerOptions controller{};
+};
+
+cli::OptionTable<RunLike> controllerTable() {
+  cli::OptionTable<RunLike> t;
+  t.add(cli::controllerOption<RunLike>());
+  cli::addControllerGainRows(t);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("--controller and the gain options come from the controller registry", "[cli]") {
+  const auto infos = controllerTable().infos(RunLike{});
+  // Every tunable field of every registered controller, counted independently
+  // of the generator: its key is an option that applies to that controller
+  // and names its validate() field.
+  std::size_t fields = 0;
+  fingersmc::forEachType(fingersmc::ControllerTypes<double>{}, [&](auto tag) {
+    using C = typename decltype(tag)::type;
+    using Traits = fingersmc::ControllerTraits<C>;
+    fingersmc::forEachTunable<C>([&](const auto& f) {
+      ++fields;
+      const auto row =
+          std::find_if(infos.begin(), infos.end(), [&](const cli::OptionInfo& o) { return o.key == f.key; });
+      REQUIRE(row != infos.end());
+      CHECK(std::find(row->controllers.begin(), row->controllers.end(), Traits::kName) !=
+            row->controllers.end());
+      CHECK(cli::flagOfField(infos, std::string(Traits::kField) + "." + f.field) ==
+            "--" + std::string(f.key));
+    });
+    CHECK(infos[0].metavar.find(Traits::kName) != std::string::npos);
+    CHECK(infos[0].summary.find(Traits::kSummary) != std::string::npos);
+  });
+  // lambda and gamma are shared by smc and smc-model: one row each.
+  const auto lambda =
+      std::find_if(infos.begin(), infos.end(), [](const cli::OptionInfo& o) { return o.key == "lambda"; });
+  REQUIRE(lambda != infos.end());
+  CHECK(lambda->controllers == std::vector<std::string>{"smc", "smc-model"});
+  CHECK(infos.size() == 1 + fields - 2);
+  // Defaults are the controllers' Options{}.
+  CHECK(lambda->default_text == "50");
+  RunLike r;
+  controllerTable().apply({{"controller", flag("pid", "controller")},
+                           {"pid-kp", flag("0.1,0.2,0.3", "pid-kp")},
+                           {"pid-no-gravity-ff", flag("true", "pid-no-gravity-ff")}},
+                          r);
+  const auto* pid = std::get_if<fingersmc::PidController<double>::Options>(&r.controller);
+  REQUIRE(pid != nullptr);
+  CHECK(pid->kp_Nm_per_rad == fingersmc::JointVector<double>(0.1, 0.2, 0.3));
+  CHECK_FALSE(pid->gravity_feedforward);
+  // A gain of another controller is still parsed (a bad value is refused
+  // first), then left to the "does not apply" check.
+  RunLike s;
+  CHECK(refusal([&] {
+          controllerTable().apply({{"ctc-kp", flag("0", "ctc-kp")}}, s);
+        }) == "--ctc-kp: value 1 must be positive (got 0)");
+  CHECK(refusal([&] {
+          controllerTable().apply({{"controller", flag("lqr", "controller")}}, s);
+        }) == "--controller: expected one of smc, smc-model, ctc, pid (got 'lqr')");
 }
