@@ -7,6 +7,7 @@ add_library(fingersmc_cli STATIC
   atomic_output.cpp
   cli_text.cpp
   config_file.cpp
+  exit_status.cpp
   help_layout.cpp
   library_refusal.cpp
   option_help.cpp

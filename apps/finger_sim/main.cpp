@@ -9,12 +9,14 @@
 #include <exception>
 #include <iostream>
 #include <limits>
-#include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "cli_options.hpp"
 #include "cli_text.hpp"
+#include "exit_status.hpp"
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/scenario.hpp"
@@ -122,34 +124,17 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-int fail(int status, const std::string& what) {
-  std::fprintf(stderr, "finger_sim: %s\n", fingersmc::cli::printableLine(what).c_str());
-  return status;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Every exception ends here; the writer's destructor has already removed
-  // its temporary file, so nothing partial is left and nothing overwritten.
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    return fail(2, e.what());
-  } catch (const fingersmc::io::InputError& e) {
-    return fail(2, e.what());
-  } catch (const sim::SimulationError& e) {
-    return fail(1, std::string("simulation failed: ") + e.what());
-  } catch (const finger_sim::OutputWriteError& e) {
-    return fail(1, e.what());
-  } catch (const std::invalid_argument& e) {
-    // The runner refused its options although they validated above.
-    return fail(2, e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(1, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(1, e.what());
-  } catch (...) {
-    return fail(1, "unknown error");
-  }
+  // A simulation that fails is 1 with its reason; options the runner
+  // refuses although they validated are bad input.
+  return fingersmc::cli::exitStatus(
+      "finger_sim", [&] { return run(argc, argv); },
+      [](const std::exception& e) -> std::optional<std::pair<int, std::string>> {
+        if (dynamic_cast<const sim::SimulationError*>(&e))
+          return {{1, std::string("simulation failed: ") + e.what()}};
+        if (dynamic_cast<const std::invalid_argument*>(&e)) return {{2, e.what()}};
+        return std::nullopt;
+      });
 }

@@ -12,12 +12,12 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
-#include <new>
 #include <string>
 #include <vector>
 
 #include "atomic_output.hpp"
 #include "cli_text.hpp"
+#include "exit_status.hpp"
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
@@ -139,23 +139,8 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-int fail(int status, const char* what) {
-  std::fprintf(stderr, "finger_sweep: %s\n", fingersmc::cli::printableLine(what).c_str());
-  return status;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    return fail(2, e.what());
-  } catch (const fingersmc::io::InputError& e) {
-    return fail(2, e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(1, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(1, e.what());
-  }
+  return fingersmc::cli::exitStatus("finger_sweep", [&] { return run(argc, argv); });
 }

@@ -5,6 +5,7 @@
 // any other exception, a crash or a sanitizer report is a finding.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -12,6 +13,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 
 #include "cli_options.hpp"
 
@@ -33,6 +36,36 @@ const std::string& scratchPath() {
   return path;
 }
 
+bool inDomain(double v, fingersmc::FieldDomain d) {
+  if (!std::isfinite(v)) return false;
+  if (d == fingersmc::FieldDomain::positive) return v > 0.0;
+  if (d == fingersmc::FieldDomain::non_negative) return v >= 0.0;
+  return true;
+}
+
+/// Every numeric gain of the selected controller within the domain its
+/// registry entry declares (controllers.hpp).
+bool gainsInDomain(const fingersmc::sim::ControllerOptions& controller) {
+  return std::visit(
+      [](const auto& own) {
+        using Options = std::decay_t<decltype(own)>;
+        using C = typename fingersmc::ControllerForOptions<Options, fingersmc::ControllerTypes<double>>::type;
+        bool ok = true;
+        fingersmc::forEachTunable<C>([&](const auto& f) {
+          if constexpr (!std::is_same_v<std::decay_t<decltype(f)>, fingersmc::SwitchField<Options>>) {
+            using T = std::decay_t<decltype(own.*f.member)>;
+            if constexpr (std::is_same_v<T, fingersmc::JointVector<double>>) {
+              for (int i = 0; i < fingersmc::kJoints; ++i) ok = ok && inDomain((own.*f.member)(i), f.domain);
+            } else if constexpr (std::is_same_v<T, double>) {
+              ok = ok && inDomain(own.*f.member, f.domain);
+            }
+          }
+        });
+        return ok;
+      },
+      controller);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -52,9 +85,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fail("accepted a bad dt or duration", "");
     if (!(options.duration_s / options.dt_s <= static_cast<double>(finger_sim::kMaxSamples)))
       fail("accepted a run over the sample limit", "");
-    if (!(options.lambda_per_s.array() > 0.0).all() || !(options.gamma_per_s.array() > 0.0).all())
-      fail("accepted a non-positive gain", "");
-    if (!(options.model_scale > 0.0) || !(options.fault_mu_Nm >= 0.0) || !(options.filter_tau_s >= 0.0))
+    if (!gainsInDomain(options.controller)) fail("accepted a gain out of its domain", "");
+    if (!(options.model_scale > 0.0) || !(options.fault_mu_Nm >= 0.0))
       fail("accepted a value out of its domain", "");
     if (options.fit_order < 0 || options.fit_order > 10) fail("accepted a bad fit order", "");
   } catch (const finger_sim::UsageError& e) {
