@@ -58,17 +58,25 @@ std::string jointText(const JointVector<double>& v) {
   return compactNumber(v(0)) + "," + compactNumber(v(1)) + "," + compactNumber(v(2));
 }
 
-std::string optionHelp(const OptionInfo& o) {
+namespace {
+
+/// The help of one option; `space` stands for the spaces of its unit and
+/// domain (kNoBreakSpace keeps "[N m s/rad]" and "1e-15 <= R < 1" on a line).
+std::string helpOf(const OptionInfo& o, char space) {
   std::string s;
   if (!o.controllers.empty()) s += joined(o.controllers, " and ") + " only: ";
   if (!o.integrators.empty()) s += joined(o.integrators, " and ") + " only: ";
   s += o.summary;
   if (!o.unit.empty()) {
     std::string unit = o.unit;
-    std::replace(unit.begin(), unit.end(), ' ', kNoBreakSpace);  // "[N m s/rad]" stays on one line
+    std::replace(unit.begin(), unit.end(), ' ', space);
     s += " [" + unit + "]";
   }
-  if (!o.domain.empty()) s += ", " + o.domain;
+  if (!o.domain.empty()) {
+    std::string domain = o.domain;
+    std::replace(domain.begin(), domain.end(), ' ', space);
+    s += ", " + domain;
+  }
   s += o.detail + ".";
   if (!o.default_text.empty()) {
     s += " Default: " + o.default_text;
@@ -76,6 +84,10 @@ std::string optionHelp(const OptionInfo& o) {
   }
   return s;
 }
+
+}  // namespace
+
+std::string optionHelp(const OptionInfo& o) { return helpOf(o, ' '); }
 
 std::string helpText(const ProgramText& program, const std::vector<OptionInfo>& options, std::size_t width) {
   const std::size_t col = std::clamp<std::size_t>(width * 3 / 8, 20, 34);
@@ -92,7 +104,7 @@ std::string helpText(const ProgramText& program, const std::vector<OptionInfo>& 
     for (const OptionInfo& o : options) {
       if (o.group != g) continue;
       const std::string flag = "--" + o.key + (o.isSwitch() ? "" : " " + o.metavar);
-      section += optionEntry(flag, optionHelp(o), width, col);
+      section += optionEntry(flag, helpOf(o, kNoBreakSpace), width, col);
     }
     if (!section.empty()) out += std::string("\n") + groupTitle(g) + "\n" + section;
   }

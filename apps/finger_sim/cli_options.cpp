@@ -91,7 +91,8 @@ void checkRunLength(const CliOptions& out, const RawValues& raw) {
   }
   const double ratio = out.duration_s / out.dt_s;
   if (ratio <= static_cast<double>(kMaxSamples)) return;
-  // About 600 bytes per trace row and 40 us of CVODE per sample.
+  // The estimate: about 600 bytes per trace row and at most about 40 us of
+  // CVODE per sample (the measured costs are in docs/performance.md).
   std::ostringstream msg;
   msg.precision(3);
   msg << cli::shortestNumber(out.duration_s) << " s at a step of " << cli::shortestNumber(out.dt_s)
