@@ -14,6 +14,7 @@
 
 #include "fingersmc/controllers.hpp"
 #include "fingersmc/reference.hpp"
+#include "fingersmc/sim/divergence.hpp"
 #include "fingersmc/sim/measurement.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/tendons.hpp"
@@ -41,6 +42,16 @@ std::optional<ControllerOptions> controllerOptionsNamed(std::string_view name);
 /// The names of every controller, in ControllerTypes order.
 std::vector<std::string> controllerNames();
 
+/// The scalar type the controller computes in; the plant is always double.
+enum class ControllerScalar : std::uint8_t {
+  float64,  ///< double (default)
+  float32,  ///< float, as on a microcontroller's FPU: the measured state and the
+            ///< reference are rounded to float at every sample, the outputs widened back
+};
+
+/// "double" / "float", the command line's spelling.
+const char* toString(ControllerScalar s) noexcept;
+
 /// One closed-loop run.
 struct ScenarioOptions {
   /// Reference trajectory (spec 6). Default: a zero polynomial (hold 0);
@@ -59,6 +70,9 @@ struct ScenarioOptions {
   /// (see controller_model_from_plant) and the allocation by the
   /// scenario's allocation.
   ControllerOptions controller{};
+  /// The controller's scalar type (its options are converted to it).
+  /// Default double.
+  ControllerScalar controller_scalar = ControllerScalar::float64;
   /// The controller's model is a copy of plant.params (spec 7: "controller
   /// model equal to the plant's") when true (default); when false, the
   /// controller's own Options::model is used. Either way it is
@@ -82,6 +96,8 @@ struct ScenarioOptions {
   bool drive_through_tendons = false;
   /// Sensor model between plant and controller. Default: perfect.
   MeasurementOptions measurement{};
+  /// When the run counts as diverged and stops (DivergenceError).
+  DivergenceOptions divergence{};
   /// Largest sample count accepted (a guard against a mistyped dt).
   /// Default 100 million.
   long max_samples = 100000000;
@@ -139,13 +155,15 @@ struct ScenarioResult {
 using RowSink = std::function<void(const TraceRow&)>;
 
 /// Runs the loop and stores every row. Throws std::invalid_argument (the
-/// message names each bad field, see ScenarioOptions::validate) or
-/// SimulationError (integrator failure: flag, time, state).
+/// message names each bad field, see ScenarioOptions::validate),
+/// SimulationError (integrator failure: flag, time, state) or its subclass
+/// DivergenceError (the run left the bounds of options.divergence).
 ScenarioResult runScenario(const ScenarioOptions& options);
 
 /// Runs the loop and hands each row to `sink` instead of storing it
 /// (result.rows stays empty): for long runs and for writing as it goes.
-/// The sink may throw; the exception propagates.
+/// The sink may throw; the exception propagates. On a DivergenceError the
+/// sink has received every row up to the sample that diverged.
 ScenarioResult runScenario(const ScenarioOptions& options, const RowSink& sink);
 
 /// Tracking errors e = th_r - th in degrees and peak tendon forces.
