@@ -11,7 +11,7 @@ import subprocess
 import sys
 
 import cli_support as S
-from cli_support import check, fresh_dir, max_errors_deg, read_trace, run, trace_of
+from cli_support import check, fresh_dir, max_errors_deg, read_trace, run
 
 PAPER_MAX_DEG = (0.1, 0.8, 0.8)  # paper section 4, with the fault
 RAD = S.RAD

@@ -11,7 +11,7 @@ import sys
 import time
 
 import cli_support as S
-from cli_support import check, fresh_dir, max_errors_deg, read_trace, run, trace_of
+from cli_support import check, fresh_dir, run
 
 
 def group_errors():
@@ -165,6 +165,22 @@ def group_sweep_output_errors():
         check(sorted(os.listdir(d)) == before and open(keep).read() == "earlier result\n",
               f"finger_sweep {args}: nothing written, the earlier file kept")
     check(stat.S_ISFIFO(os.stat(fifo).st_mode), "finger_sweep --out FIFO: the FIFO is still a FIFO")
+    # Interrupted sweep: its temporary file (created before the first run)
+    # is removed by SIGINT, which ends the sweep by that signal.
+    p = subprocess.Popen([S.SWEEP, "--runs", "100000", "--threads", "1", "--integrator", "erk", "--quiet"], cwd=d,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    temp_seen = []
+    for _ in range(100):  # up to 5 s for the temporary file to appear
+        temp_seen = [n for n in os.listdir(d) if n.startswith(".finger_sweep.csv.") and n.endswith(".tmp")]
+        if temp_seen or p.poll() is not None:
+            break
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    p.communicate(timeout=60)
+    check(len(temp_seen) == 1, f"finger_sweep: the CSV goes to a temporary file in the target's folder ({temp_seen})")
+    check(p.returncode == -signal.SIGINT, f"finger_sweep: SIGINT ends the sweep by that signal (rc {p.returncode})")
+    check(sorted(os.listdir(d)) == before and open(keep).read() == "earlier result\n",
+          f"finger_sweep SIGINT: the temporary file is removed, the earlier file kept ({sorted(os.listdir(d))})")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@
 import sys
 
 import cli_support as S
-from cli_support import check, fresh_dir, max_errors_deg, read_trace, run, trace_of
+from cli_support import check, trace_of
 
 
 def group_baseline_gains(controllers):

@@ -8,7 +8,7 @@ import subprocess
 import sys
 
 import cli_support as S
-from cli_support import check, fresh_dir, max_errors_deg, read_trace, run, trace_of
+from cli_support import check, fresh_dir, run
 
 
 def group_plots(plot_script):
