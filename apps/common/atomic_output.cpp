@@ -2,10 +2,12 @@
 #include "atomic_output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -148,6 +150,37 @@ void AtomicOutput::commit() {
   g_temp_live = 0;
   temp_.clear();
   done_ = true;
+  // The folder too, so that the new name is on the disk before anything it
+  // replaces is removed. Best effort: a folder that cannot be opened or
+  // synced (some network file systems) still has the file.
+  fs::path folder = fs::path(destination_).parent_path();
+  if (folder.empty()) folder = ".";
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+void AtomicOutput::removeStale(const std::string& destination) {
+  const fs::path p(destination);
+  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  const std::string prefix = "." + p.filename().string() + ".";
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0 || name.size() < prefix.size() + 4 ||
+        name.compare(name.size() - 4, 4, ".tmp") != 0) {
+      continue;
+    }
+    // ".<name>.<pid>.<n>.tmp": the pid, then the process's check.
+    const std::string tail = name.substr(prefix.size());
+    long pid = 0;
+    const auto r = std::from_chars(tail.data(), tail.data() + tail.size(), pid);
+    if (r.ec != std::errc() || *r.ptr != '.' || pid <= 0 || pid == ::getpid()) continue;
+    // kill(pid, 0) fails with ESRCH when no such process runs.
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
 }
 
 void AtomicOutput::discard() noexcept {

@@ -53,6 +53,10 @@ class AtomicOutput {
   /// Removes the temporary file without touching the destination.
   void discard() noexcept;
 
+  /// Removes the temporary files of `destination` that killed processes
+  /// left behind (SIGKILL, a power cut): those whose process no longer runs.
+  static void removeStale(const std::string& destination);
+
   bool toStandardOutput() const noexcept { return to_stdout_; }
   const std::string& destination() const noexcept { return destination_; }
   /// Empty for standard output and after commit() or discard().

@@ -2,6 +2,7 @@
 #include "sweep_csv.hpp"
 
 #include <charconv>
+#include <vector>
 
 namespace finger_sweep {
 namespace {
@@ -82,6 +83,46 @@ std::string csvRow(const SweepRow& row, const fingersmc::sim::ControllerOptions&
   }
   s.pop_back();  // the last comma
   return s;
+}
+
+bool digestCsvRow(const std::string& row, RowDigest& out) {
+  // Column positions from the header, so that they follow any change.
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v(1);
+    for (char c : csvHeader()) {
+      if (c == ',') {
+        v.emplace_back();
+      } else {
+        v.back() += c;
+      }
+    }
+    return v;
+  }();
+  std::vector<std::string> f(1);
+  for (char c : row) {
+    if (c == ',') {
+      f.emplace_back();
+    } else {
+      f.back() += c;
+    }
+  }
+  if (f.size() != names.size()) return false;
+  auto field = [&](const std::string& name) -> const std::string& {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return f[i];
+    }
+    return f[0];  // not reached: every name asked for is in the header
+  };
+  out.ok = field("status") == "ok";
+  out.within_bounds = field("within_bounds") == "1";
+  for (int i = 0; i < fingersmc::kJoints; ++i) {
+    const std::string& t = field("max_error_deg_" + std::to_string(i + 1));
+    double v = 0.0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (r.ec != std::errc() && t != "nan") return false;
+    out.max_error_deg(i) = v;
+  }
+  return true;
 }
 
 }  // namespace finger_sweep

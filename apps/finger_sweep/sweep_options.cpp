@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "atomic_output.hpp"
 #include "cli_text.hpp"
 #include "shipped_data.hpp"
 
@@ -51,9 +52,23 @@ SUMMARY CSV
 PROGRESS
   On a terminal, stderr shows the runs done and the time left.
 
+JOURNAL, RESUME AND SHARDS
+  Each finished run is appended to OUT.journal (a header naming the sweep,
+  then one checksummed record per run, synced to disk about once a second),
+  removed when the file is written. SIGINT or SIGTERM stops the sweep: the
+  runs under way are dropped, the journal is kept, and the same command with
+  --resume continues it. A journal of other flags or another seed is refused
+  with the flag that differs; a torn or damaged last record is dropped and
+  its run redone; damage before the last record is refused. Without
+  --resume an existing journal is refused, so that no finished run is lost.
+  'finger_sweep merge OUT SHARD...' (see 'finger_sweep merge --help') joins
+  the --shard files of one sweep, checking that they tile it. With --out -
+  there is no journal (nothing to resume).
+
 EXIT STATUS
   0 success (runs whose integrator failed are rows with their status), 2 bad
-  input (one line on stderr naming the flag or file), 1 writing failed.
+  input (one line on stderr naming the flag or file), 1 writing failed, 130
+  or 143 stopped by SIGINT or SIGTERM (the journal kept).
 )";
 
 const cli::ProgramText& program() {
@@ -161,6 +176,45 @@ void addDrawRows(cli::OptionTable<SweepOptions>& t) {
   t.add(std::move(limit));
 }
 
+/// --shard K/N against --runs (every slice must hold a run; --runs is
+/// applied first, as an earlier row).
+Shard parseShard(const cli::RawValue& r, long runs) {
+  const std::string t = cli::trimmed(r.text);
+  const std::size_t slash = t.find('/');
+  if (slash == std::string::npos) cli::fail(r.source, "expected K/N, e.g. 0/4 (got " + cli::quoted(t) + ")");
+  Shard s;
+  s.count = static_cast<long>(cli::parseWhole(cli::RawValue{t.substr(slash + 1), r.source}, 1, kMaxRuns));
+  s.index = static_cast<long>(cli::parseWhole(cli::RawValue{t.substr(0, slash), r.source}, 0, s.count - 1));
+  if (s.count > runs) {
+    cli::fail(r.source, std::to_string(s.count) + " slices of " + std::to_string(runs) +
+                            (runs == 1 ? " run" : " runs") + " leave some empty (N must be at most --runs)");
+  }
+  return s;
+}
+
+// Interruption and batch schedulers (sweep_journal.hpp, sweep_shard.hpp).
+void addInterruptionRows(cli::OptionTable<SweepOptions>& t) {
+  t.add(cli::switchOption<SweepOptions>("resume", member(&SweepOptions::resume))
+            .group(Group::run)
+            .summary(
+                "Continue an interrupted sweep from the journal next to --out (OUT.journal), given the same "
+                "flags: journaled runs are kept, the others run, and the file is the one an uninterrupted "
+                "sweep writes. No journal: the sweep starts from its first run; --out complete and no "
+                "journal: nothing to do (exit 0)"));
+  Option shard;
+  shard.info.key = "shard";
+  shard.info.metavar = "K/N";
+  shard.apply = [](const cli::RawValue& r, SweepOptions& o) { o.shard = parseShard(r, o.runs); };
+  t.add(std::move(shard)
+            .group(Group::run)
+            .summary(
+                "Run slice K (0..N-1) of N of the sweep's runs, N <= --runs: contiguous runs, slice sizes "
+                "within one of each other. The file starts with a '# finger_sweep-shard-1' line naming the "
+                "sweep and the slice; 'finger_sweep merge OUT SHARD...' joins the slices into the "
+                "one-machine file")
+            .defaultText("the whole sweep"));
+}
+
 cli::OptionTable<SweepOptions> makeTable() {
   cli::OptionTable<SweepOptions> t;
   addRunRows(t);
@@ -182,6 +236,7 @@ cli::OptionTable<SweepOptions> makeTable() {
             .unit("deg")
             .note("the paper's, section 4"));
   t.add(cli::quietOption<SweepOptions>());
+  addInterruptionRows(t);
   return t;
 }
 
@@ -216,14 +271,18 @@ void checkSweepSize(const SweepOptions& out, const RawValues& raw) {
     failFlag(len_flag, m.str());
   }
   const double cost = out.integrator == sim::Integrator::erk ? kSampleCostErk_s : kSampleCostCvode_s;
-  const double hours = static_cast<double>(out.runs) * (per_run + 1.0) * cost / out.threads / 3600.0;
+  const long runs_here = runsOfProcess(out.first_run, out.runs, out.shard).count;
+  const double hours = static_cast<double>(runs_here) * (per_run + 1.0) * cost / out.threads / 3600.0;
   if (hours > kMaxEstimatedHours) {
     std::ostringstream m;
     m.precision(3);
-    m << out.runs << " runs of " << per_run << " samples would take about " << hours << " h on "
+    m << runs_here << " runs of " << per_run << " samples would take about " << hours << " h on "
       << out.threads << (out.threads == 1 ? " thread" : " threads") << " (at about " << cost * 1e6
       << " us per sample with " << cli::integratorName(out.integrator) << "); the limit is "
-      << kMaxEstimatedHours << " h: split the sweep with --first-run";
+      << kMaxEstimatedHours
+      << " h: split the sweep with --shard K/N (joined by finger_sweep merge); an interrupted sweep "
+         "continues "
+         "with --resume";
     failFlag(raw.count("runs") ? "runs" : len_flag, m.str());
   }
   if (out.first_run > std::numeric_limits<long>::max() - out.runs)
@@ -255,6 +314,9 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
   sweepOptionTable().apply(raw, out);
   if (!out.fault_enabled) out.ranges.fault_mu_Nm = Range{0.0, 0.0};
   cli::checkApplies(infos, raw, cli::controllerName(out.controller), cli::integratorName(out.integrator));
+  if (out.out_path == cli::AtomicOutput::kStandardOutput && (out.resume || out.shard.active())) {
+    failFlag(out.resume ? "resume" : "shard", "needs a file for --out (standard output keeps no journal)");
+  }
   checkSweepSize(out, raw);
   if (!out.reference_given) {
     out.reference_path = cli::defaultReferencePath();

@@ -13,10 +13,12 @@
 #include "option_table.hpp"
 #include "random_draws.hpp"
 #include "run_options.hpp"
+#include "sweep_shard.hpp"
 #include "usage_error.hpp"
 
 namespace finger_sweep {
 
+using fingersmc::cli::integratorName;
 using fingersmc::cli::ParseOutcome;
 using fingersmc::cli::UsageError;
 
@@ -32,6 +34,9 @@ struct SweepOptions : fingersmc::cli::RunSettings {
   DrawRanges ranges{};
   /// The paper's error bounds (section 4): MCP 0.1 deg, PIP and DIP 0.8 deg.
   fingersmc::JointVector<double> bounds_deg{0.1, 0.8, 0.8};
+  // Interruption and batch schedulers (sweep_journal.hpp, sweep_shard.hpp).
+  bool resume = false;  ///< --resume: continue from the journal next to out_path
+  Shard shard{};        ///< --shard K/N: run one slice of the sweep (count 0: all of it)
 };
 
 /// The largest per-run sample count accepted (as finger_sim's).
@@ -42,7 +47,7 @@ inline constexpr long long kMaxSamplesPerRun = 10'000'000;
 inline constexpr double kSampleCostErk_s = 20e-6;
 inline constexpr double kSampleCostCvode_s = 40e-6;
 /// A sweep estimated to take longer than this is refused with the estimate
-/// (split it with --first-run) rather than left to run silently [h].
+/// (split it with --shard) rather than left to run silently [h].
 inline constexpr double kMaxEstimatedHours = 24.0;
 /// The largest number of runs (the rows are kept in memory until written).
 inline constexpr long kMaxRuns = 10'000'000;

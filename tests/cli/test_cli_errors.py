@@ -166,7 +166,8 @@ def group_sweep_output_errors():
               f"finger_sweep {args}: nothing written, the earlier file kept")
     check(stat.S_ISFIFO(os.stat(fifo).st_mode), "finger_sweep --out FIFO: the FIFO is still a FIFO")
     # Interrupted sweep: its temporary file (created before the first run)
-    # is removed by SIGINT, which ends the sweep by that signal.
+    # is removed; SIGINT stops the sweep with 130 and keeps its journal
+    # (tests/reliability/sweep_resume.py checks the journal).
     p = subprocess.Popen([S.SWEEP, "--runs", "100000", "--threads", "1", "--integrator", "erk", "--quiet"], cwd=d,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     temp_seen = []
@@ -178,9 +179,10 @@ def group_sweep_output_errors():
     p.send_signal(signal.SIGINT)
     p.communicate(timeout=60)
     check(len(temp_seen) == 1, f"finger_sweep: the CSV goes to a temporary file in the target's folder ({temp_seen})")
-    check(p.returncode == -signal.SIGINT, f"finger_sweep: SIGINT ends the sweep by that signal (rc {p.returncode})")
-    check(sorted(os.listdir(d)) == before and open(keep).read() == "earlier result\n",
-          f"finger_sweep SIGINT: the temporary file is removed, the earlier file kept ({sorted(os.listdir(d))})")
+    check(p.returncode == 130, f"finger_sweep: SIGINT stops the sweep with 130 (rc {p.returncode})")
+    left = sorted(n for n in os.listdir(d) if n != "finger_sweep.csv.journal")
+    check(left == before and open(keep).read() == "earlier result\n",
+          f"finger_sweep SIGINT: the temporary file is removed, the earlier file kept ({left})")
 
 
 if __name__ == "__main__":
