@@ -167,6 +167,23 @@ void writeFile(const SweepOptions& o, const std::string& identity, RunSpan span,
   out.commit(body);
 }
 
+/// The end of a sweep that a signal stopped: the journal synced and named.
+int reportStop(bool journaling, bool show_progress, finger_sweep::JournalWriter& journal, RunSpan span) {
+  const int sig = finger_sweep::StopOnSignal::signal();
+  if (!journaling) {
+    std::fprintf(stderr, "%sfinger_sweep: stopped by %s\n", show_progress ? "\n" : "",
+                 finger_sweep::signalName(sig));
+    return 128 + sig;
+  }
+  journal.close();
+  std::fprintf(stderr,
+               "%sfinger_sweep: stopped by %s: %ld of %ld runs kept in %s; the same command with "
+               "--resume continues the sweep\n",
+               show_progress ? "\n" : "", finger_sweep::signalName(sig), journal.records(), span.count,
+               journal.path().c_str());
+  return 128 + sig;
+}
+
 int run(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "merge") == 0) return finger_sweep::runMerge(argc - 1, argv + 1);
   SweepOptions options;
@@ -225,21 +242,7 @@ int run(int argc, char** argv) {
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - t0;
   if (failed) throw std::runtime_error(failure);
-  if (finger_sweep::StopOnSignal::flag().load()) {
-    const int sig = finger_sweep::StopOnSignal::signal();
-    if (!journaling) {
-      std::fprintf(stderr, "%sfinger_sweep: stopped by %s\n", show_progress ? "\n" : "",
-                   finger_sweep::signalName(sig));
-      return 128 + sig;
-    }
-    journal.close();
-    std::fprintf(stderr,
-                 "%sfinger_sweep: stopped by %s: %ld of %ld runs kept in %s; the same command with "
-                 "--resume continues the sweep\n",
-                 show_progress ? "\n" : "", finger_sweep::signalName(sig), journal.records(), span.count,
-                 journal.path().c_str());
-    return 128 + sig;
-  }
+  if (finger_sweep::StopOnSignal::flag().load()) return reportStop(journaling, show_progress, journal, span);
   writeFile(options, identity, span, rows, out);
   if (journaling) journal.remove();
   // With the CSV on standard output the summary goes to stderr.
