@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "fingersmc/dynamics.hpp"
-#include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/sim/scenario.hpp"
+#include "support/paper_reference.hpp"
 
 namespace {
 
@@ -23,11 +23,7 @@ using fingersmc::Trig;
 using namespace fingersmc::sim;
 using Vec = JointVector<double>;
 
-fingersmc::PolynomialReference<double> paperReference() {
-  const auto data =
-      fingersmc::io::readReferenceCsv(std::string(FINGERSMC_SOURCE_DIR) + "/data/index_finger_closing.csv");
-  return fingersmc::io::fitReference(data).polynomial;
-}
+using fingersmc::test::paperReference;
 
 /// The closed loop of spec 5 and 7 with the plant integrated by classic
 /// RK4 at a fixed step (substeps per sample), written here from
@@ -173,8 +169,9 @@ TEST_CASE("fixed-step ERK takes exactly N steps per sample and converges at fift
     CHECK(r.stats.stick_events == tight.stats.stick_events);
     CHECK(r.stats.slip_events == tight.stats.slip_events);
     if (n == 8) {
-      // Measured 3.1e-10 rad (docs/performance.md): within the 1e-9 rad of
-      // issue 6's accuracy target, with a factor 3 of margin.
+      // Measured 3.1e-10 rad (docs/performance.md): within the 1e-9 rad
+      // accuracy asked of the fixed-step integrator against the adaptive
+      // reference, with a factor 3 of margin.
       CHECK(err < 1e-9);
       // Halving the step divides a fifth-order method's error by about
       // 2^5..2^6 (measured 61 from 4 to 8 steps): at least 16, so a

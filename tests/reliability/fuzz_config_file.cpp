@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: finger_sim's --config reader. The reader takes a path
 // and its values are checked by finger_sim's option table, so each input
-// is written to a file and parsed as `finger_sim --config FILE`. Any input must give options or a UsageError;
+// is written to a file and parsed as `finger_sim --config FILE`. Any input
+// must give options or a UsageError;
 // any other exception, a crash or a sanitizer report is a finding.
 #include <unistd.h>
 
@@ -91,7 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (options.fit_order < 0 || options.fit_order > 10) fail("accepted a bad fit order", "");
   } catch (const finger_sim::UsageError& e) {
     const std::string_view msg = e.what();
-    // One line naming the place: file:line or the flag.
+    // One line naming the place, so the user can find it: file:line or the flag.
     if (msg.find('\n') != std::string_view::npos) fail("UsageError spans several lines", e.what());
     if (msg.find(path) == std::string_view::npos && msg.substr(0, 2) != "--")
       fail("UsageError names neither the file nor a flag", e.what());

@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "fingersmc/constants.hpp"
 #include "fingersmc/sim/plant.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
 
@@ -18,7 +19,7 @@ struct DivergenceOptions {
   /// Largest |theta_i| of the true plant state [rad]. Default 2 pi: a
   /// finger joint never turns a whole revolution (its range is under
   /// pi/2), so beyond it the loop has lost control. +infinity disables.
-  double max_abs_angle_rad = 6.283185307179586;
+  double max_abs_angle_rad = Constants<double>::two_pi;
   /// Largest number of consecutive samples at which the controller may
   /// reject the measurement (its fault flag; it holds its last output
   /// meanwhile). Default 100 (0.1 s at 1 kHz: far longer than a sensor
