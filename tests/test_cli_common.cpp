@@ -292,6 +292,16 @@ TEST_CASE("atomic output: nothing at the destination until commit, an earlier fi
         "--out: expected a file name (got an empty value)");
   CHECK(refusal([&] { cli::AtomicOutput out("/dev/null", "--out"); }) ==
         "--out: '/dev/null' exists and is not a regular file");
+  // Temporary files of processes that no longer run (a SIGKILL) are
+  // removed; a running process's is kept (pids stay below 2^22 on Linux).
+  std::ofstream(d / ".out.csv.4194305.0.tmp") << "stale";
+  const fs::path live = d / (".out.csv." + std::to_string(::getppid()) + ".0.tmp");
+  std::ofstream(live) << "live";
+  cli::AtomicOutput::removeStale(dest.string());
+  CHECK_FALSE(fs::exists(d / ".out.csv.4194305.0.tmp"));
+  CHECK(fs::exists(live));
+  fs::remove(live);
+  CHECK(slurp(dest) == "new text\n");
   cli::AtomicOutput to_stdout("-", "--out");
   CHECK(to_stdout.toStandardOutput());
   CHECK(to_stdout.temporaryPath().empty());
