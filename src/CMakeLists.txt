@@ -6,11 +6,15 @@
 #   io   host only: it allocates and throws (FINGERSMC_BUILD_IO)
 #   sim  host only: SUNDIALS (FINGERSMC_BUILD_SIM); src/sim/CMakeLists.txt
 #        also returns early when the option is OFF
+#   pil  host only, POSIX: the processor-in-the-loop link (fingersmc::pil)
 add_subdirectory(c)
 if(FINGERSMC_BUILD_IO)
   add_subdirectory(io)
 endif()
 if(FINGERSMC_BUILD_SIM)
   add_subdirectory(sim)
+endif()
+if(UNIX AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(pil)
 endif()
 set(FINGERSMC_EXPORT_TARGETS ${FINGERSMC_EXPORT_TARGETS} PARENT_SCOPE)

@@ -1,17 +1,35 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "run_options.hpp"
 
+#include <algorithm>
+#include <array>
+
 namespace fingersmc::cli {
 
+namespace {
+
+template <class Enum, std::size_t N>
+ChoiceTable<Enum> tableOf(const std::array<sim::NamedValue<Enum>, N>& names) {
+  ChoiceTable<Enum> table;
+  for (const sim::NamedValue<Enum>& e : names) table.push_back({e.name, e.value});
+  return table;
+}
+
+}  // namespace
+
 const ChoiceTable<sim::Integrator>& integratorChoices() {
-  static const ChoiceTable<sim::Integrator> table = {{"cvode", sim::Integrator::cvode},
-                                                     {"erk", sim::Integrator::erk}};
+  static const ChoiceTable<sim::Integrator> table = [] {
+    ChoiceTable<sim::Integrator> t = tableOf(sim::kIntegratorNames);
+    t.erase(std::remove_if(t.begin(), t.end(),
+                           [](const auto& c) { return c.second == sim::Integrator::rk_fixed; }),
+            t.end());
+    return t;
+  }();
   return table;
 }
 
 const ChoiceTable<sim::FrictionModel>& frictionChoices() {
-  static const ChoiceTable<sim::FrictionModel> table = {{"exact", sim::FrictionModel::exact},
-                                                        {"tanh", sim::FrictionModel::tanh}};
+  static const ChoiceTable<sim::FrictionModel> table = tableOf(sim::kFrictionModelNames);
   return table;
 }
 

@@ -34,8 +34,10 @@ struct RunSettings {
   bool quiet = false;                                                    ///< no summary
 };
 
-// The names of the plant's enums on the command line. Local tables, to be
-// replaced by plant.hpp's own name table once it has one.
+// The names of the plant's enums on the command line, from plant.hpp's
+// name tables (kIntegratorNames, kFrictionModelNames). The integrators are
+// those the programs offer: rk_fixed is left out until they have an option
+// for its steps (PlantOptions::rk_steps_per_sample) and the sweep passes it.
 const ChoiceTable<sim::Integrator>& integratorChoices();
 const ChoiceTable<sim::FrictionModel>& frictionChoices();
 
