@@ -68,10 +68,11 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
   const fingersmc::sim::ScenarioOptions& o = *facts.options;
   const fingersmc::sim::SolverStats& s = result.stats;
 
-  os << "finger_sim: " << toString(c.controller) << " controller, " << toString(c.integrator) << " plant, "
+  os << "finger_sim: " << fingersmc::cli::controllerName(c.controller) << " controller, "
+     << fingersmc::cli::integratorName(c.integrator) << " plant, "
      << (c.fault_enabled && c.fault_mu_Nm > 0.0
              ? "PIP fault mu " + fmt("%g", c.fault_mu_Nm) + " N m from " + fmt("%g", c.fault_time_s) +
-                   " s (" + toString(c.friction) + ")"
+                   " s (" + fingersmc::cli::frictionName(c.friction) + ")"
              : std::string("no fault"))
      << "\n";
   os << "  reference  " << c.reference_path << ": " << facts.reference_samples << " samples, order-"

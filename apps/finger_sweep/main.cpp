@@ -16,15 +16,16 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
-#include <new>
 #include <string>
 #include <vector>
 
 #include "cli_text.hpp"
 #include "crc32.hpp"
+#include "exit_status.hpp"
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
+#include "library_refusal.hpp"
 #include "sweep_csv.hpp"
 #include "sweep_identity.hpp"
 #include "sweep_interrupt.hpp"
@@ -70,6 +71,11 @@ void validateScenarios(const SweepOptions& options, const fingersmc::PolynomialR
         throw UsageError(std::string("--controller: ") + sim::controllerName(options.controller) + ": " +
                          report[0].problem);
       }
+      // A field an option sets is named by its flag; the others (a drawn
+      // model out of the library's bounds) by the scenario's field.
+      if (!fingersmc::cli::flagOfField(finger_sweep::sweepOptionInfos(), field).empty()) {
+        throw UsageError(fingersmc::cli::refusalLine(finger_sweep::sweepOptionInfos(), report));
+      }
       throw UsageError("the scenario does not validate: " + sim::describe(report));
     }
   }
@@ -84,7 +90,8 @@ void printProgress(long done, long total, double elapsed_s) {
   std::fflush(stderr);
 }
 
-void printSummary(const SweepOptions& o, const std::vector<RowDigest>& rows, long computed, double wall_s) {
+void printSummary(std::FILE* to, const SweepOptions& o, const std::vector<RowDigest>& rows, long computed,
+                  double wall_s) {
   long within = 0, failed = 0;
   std::vector<double> max_err[fingersmc::kJoints];
   for (const RowDigest& r : rows) {
@@ -96,16 +103,16 @@ void printSummary(const SweepOptions& o, const std::vector<RowDigest>& rows, lon
     for (int i = 0; i < fingersmc::kJoints; ++i) max_err[i].push_back(r.max_error_deg(i));
   }
   const double n = static_cast<double>(rows.size());
-  std::printf("finger_sweep: %zu runs of %s (%s, %d threads) in %.2f s (%.1f runs/s)\n", rows.size(),
-              sim::controllerName(o.controller), finger_sweep::integratorName(o.integrator), o.threads,
-              wall_s, static_cast<double>(computed) / wall_s);
+  std::fprintf(to, "finger_sweep: %zu runs of %s (%s, %d threads) in %.2f s (%.1f runs/s)\n", rows.size(),
+               sim::controllerName(o.controller), finger_sweep::integratorName(o.integrator), o.threads,
+               wall_s, static_cast<double>(computed) / wall_s);
   if (computed != static_cast<long>(rows.size())) {
-    std::printf("  resumed: %ld runs from the journal, %ld run now\n",
-                static_cast<long>(rows.size()) - computed, computed);
+    std::fprintf(to, "  resumed: %ld runs from the journal, %ld run now\n",
+                 static_cast<long>(rows.size()) - computed, computed);
   }
-  std::printf("  within the bounds (%g, %g, %g deg): %ld of %zu (%.1f %%); runs that failed: %ld\n",
-              o.bounds_deg(0), o.bounds_deg(1), o.bounds_deg(2), within, rows.size(),
-              100.0 * static_cast<double>(within) / n, failed);
+  std::fprintf(to, "  within the bounds (%g, %g, %g deg): %ld of %zu (%.1f %%); runs that failed: %ld\n",
+               o.bounds_deg(0), o.bounds_deg(1), o.bounds_deg(2), within, rows.size(),
+               100.0 * static_cast<double>(within) / n, failed);
   const char* names[] = {"MCP", "PIP", "DIP"};
   for (int i = 0; i < fingersmc::kJoints; ++i) {
     std::vector<double>& v = max_err[i];
@@ -114,10 +121,10 @@ void printSummary(const SweepOptions& o, const std::vector<RowDigest>& rows, lon
     auto q = [&v](double p) {
       return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
     };
-    std::printf("  %s max error [deg]: median %.4g, 95th percentile %.4g, worst %.4g\n", names[i], q(0.5),
-                q(0.95), v.back());
+    std::fprintf(to, "  %s max error [deg]: median %.4g, 95th percentile %.4g, worst %.4g\n", names[i],
+                 q(0.5), q(0.95), v.back());
   }
-  std::printf("  wrote %s\n", o.out_path.c_str());
+  std::fprintf(to, "  wrote %s\n", o.out_path.c_str());
 }
 
 /// The rows of a sweep's runs as CSV text (indexed from span.first), with
@@ -160,6 +167,23 @@ void writeFile(const SweepOptions& o, const std::string& identity, RunSpan span,
   out.commit(body);
 }
 
+/// The end of a sweep that a signal stopped: the journal synced and named.
+int reportStop(bool journaling, bool show_progress, finger_sweep::JournalWriter& journal, RunSpan span) {
+  const int sig = finger_sweep::StopOnSignal::signal();
+  if (!journaling) {
+    std::fprintf(stderr, "%sfinger_sweep: stopped by %s\n", show_progress ? "\n" : "",
+                 finger_sweep::signalName(sig));
+    return 128 + sig;
+  }
+  journal.close();
+  std::fprintf(stderr,
+               "%sfinger_sweep: stopped by %s: %ld of %ld runs kept in %s; the same command with "
+               "--resume continues the sweep\n",
+               show_progress ? "\n" : "", finger_sweep::signalName(sig), journal.records(), span.count,
+               journal.path().c_str());
+  return 128 + sig;
+}
+
 int run(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "merge") == 0) return finger_sweep::runMerge(argc - 1, argv + 1);
   SweepOptions options;
@@ -168,6 +192,8 @@ int run(int argc, char** argv) {
   // The destination first: an unwritable --out is found before any work.
   finger_sweep::AtomicOutputFile out;
   out.open(options.out_path);
+  // Standard output keeps no journal (there is no file to resume).
+  const bool journaling = !out.toStandardOutput();
   const fingersmc::io::ReferenceData data = fingersmc::io::readReferenceCsv(options.reference_path);
   const fingersmc::PolynomialReference<double> reference = fingersmc::io::fitReference(data).polynomial;
   validateScenarios(options, reference);
@@ -176,8 +202,11 @@ int run(int argc, char** argv) {
   const RunSpan span = finger_sweep::runsOfProcess(options.first_run, options.runs, options.shard);
   const std::string identity = finger_sweep::sweepIdentity(options);
   finger_sweep::JournalWriter journal;
-  finger_sweep::SweepStart start = finger_sweep::startSweep(
-      options, identity + " " + finger_sweep::shardField(options.shard), span, journal);
+  finger_sweep::SweepStart start;
+  if (journaling) {
+    start = finger_sweep::startSweep(options, identity + " " + finger_sweep::shardField(options.shard), span,
+                                     journal);
+  }
   if (start.nothing_to_do) return 0;
   SweepRows rows{std::vector<std::string>(static_cast<std::size_t>(span.count)),
                  std::vector<RowDigest>(static_cast<std::size_t>(span.count))};
@@ -191,7 +220,7 @@ int run(int argc, char** argv) {
       const auto i = static_cast<std::size_t>(row.run - span.first);
       rows.text[i] = finger_sweep::csvRow(row, options.controller);
       finger_sweep::digestCsvRow(rows.text[i], rows.digest[i]);
-      if (journal.append(row.run, rows.text[i])) return;
+      if (!journaling || journal.append(row.run, rows.text[i])) return;
       if (!failed.exchange(true))
         failure = "cannot write the journal " + journal.path() + ": " + journal.errorText();
     } catch (const std::exception& e) {
@@ -213,39 +242,19 @@ int run(int argc, char** argv) {
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - t0;
   if (failed) throw std::runtime_error(failure);
-  if (finger_sweep::StopOnSignal::flag().load()) {
-    journal.close();
-    const int sig = finger_sweep::StopOnSignal::signal();
-    std::fprintf(stderr,
-                 "%sfinger_sweep: stopped by %s: %ld of %ld runs kept in %s; the same command with "
-                 "--resume continues the sweep\n",
-                 show_progress ? "\n" : "", finger_sweep::signalName(sig), journal.records(), span.count,
-                 journal.path().c_str());
-    return 128 + sig;
-  }
+  if (finger_sweep::StopOnSignal::flag().load()) return reportStop(journaling, show_progress, journal, span);
   writeFile(options, identity, span, rows, out);
-  journal.remove();
-  if (!options.quiet) printSummary(options, rows.digest, span.count - journaled, wall.count());
+  if (journaling) journal.remove();
+  // With the CSV on standard output the summary goes to stderr.
+  if (!options.quiet) {
+    printSummary(out.toStandardOutput() ? stderr : stdout, options, rows.digest, span.count - journaled,
+                 wall.count());
+  }
   return 0;
-}
-
-int fail(int status, const char* what) {
-  std::fprintf(stderr, "finger_sweep: %s\n", fingersmc::cli::printableLine(what).c_str());
-  return status;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const UsageError& e) {
-    return fail(2, e.what());
-  } catch (const fingersmc::io::InputError& e) {
-    return fail(2, e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(1, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(1, e.what());
-  }
+  return fingersmc::cli::exitStatus("finger_sweep", [&] { return run(argc, argv); });
 }

@@ -1,33 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sweep_csv.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
-#include <csignal>
-#include <cstring>
-#include <filesystem>
-#include <stdexcept>
-#include <system_error>
 #include <vector>
 
 namespace finger_sweep {
 namespace {
-
-namespace fs = std::filesystem;
-
-// The temporary file to remove if SIGINT or SIGTERM ends the sweep (Ctrl-C
-// on a long run): a fixed buffer, since a handler may only call
-// async-signal-safe functions (unlink, _exit).
-char g_temp_path[4096] = {0};
-
-extern "C" void removeTempAndExit(int sig) {
-  if (g_temp_path[0] != '\0') ::unlink(g_temp_path);
-  ::_exit(128 + sig);
-}
 
 void put(std::string& s, double v) {
   char buf[32];
@@ -145,91 +123,6 @@ bool digestCsvRow(const std::string& row, RowDigest& out) {
     out.max_error_deg(i) = v;
   }
   return true;
-}
-
-AtomicOutputFile::~AtomicOutputFile() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
-    std::remove(temp_path_.c_str());
-  }
-  g_temp_path[0] = '\0';
-}
-
-void AtomicOutputFile::open(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  const fs::path p(path);
-  if (fs::is_directory(p, ec)) throw UsageError(what + ": '" + path + "' is a directory");
-  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  if (!fs::is_directory(folder, ec)) {
-    throw UsageError(what + ": the folder '" + folder.string() + "' does not exist");
-  }
-  path_ = path;
-  temp_path_ = path + ".tmp." + std::to_string(::getpid());
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr) {
-    const int err = errno;
-    throw UsageError(what + ": cannot write in '" + folder.string() + "': " + std::strerror(err));
-  }
-  if (temp_path_.size() < sizeof g_temp_path) {
-    std::memcpy(g_temp_path, temp_path_.c_str(), temp_path_.size() + 1);
-    std::signal(SIGINT, removeTempAndExit);
-    std::signal(SIGTERM, removeTempAndExit);
-  }
-}
-
-void AtomicOutputFile::removeStale(const std::string& path) {
-  const fs::path p(path);
-  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  const std::string prefix = p.filename().string() + ".tmp.";
-  std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string tail = name.substr(prefix.size());
-    long pid = 0;
-    const auto r = std::from_chars(tail.data(), tail.data() + tail.size(), pid);
-    if (r.ec != std::errc() || r.ptr != tail.data() + tail.size() || pid <= 0 || pid == ::getpid()) continue;
-    // kill(pid, 0) fails with ESRCH when no such process runs.
-    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
-  }
-}
-
-void AtomicOutputFile::append(const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), file_) == text.size()) return;
-  const int err = errno;
-  std::fclose(file_);
-  file_ = nullptr;
-  std::remove(temp_path_.c_str());
-  g_temp_path[0] = '\0';
-  throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(err));
-}
-
-void AtomicOutputFile::commit(const std::string& text) {
-  const bool written = std::fwrite(text.data(), 1, text.size(), file_) == text.size();
-  const bool flushed = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
-  const int err = errno;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!written || !flushed || !closed) {
-    std::remove(temp_path_.c_str());
-    throw std::runtime_error("cannot write '" + path_ + "': " + std::strerror(err));
-  }
-  const bool renamed = std::rename(temp_path_.c_str(), path_.c_str()) == 0;
-  g_temp_path[0] = '\0';  // nothing left to clean up on a signal
-  if (!renamed) {
-    const int rerr = errno;
-    std::remove(temp_path_.c_str());
-    throw std::runtime_error("cannot rename '" + temp_path_ + "' to '" + path_ + "': " + std::strerror(rerr));
-  }
-  // Best effort: a folder that cannot be opened or synced (some network
-  // file systems) still has the file, only its durability is unknown.
-  const fs::path p(path_);
-  const std::string folder = p.has_parent_path() ? p.parent_path().string() : std::string(".");
-  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
 }
 
 }  // namespace finger_sweep

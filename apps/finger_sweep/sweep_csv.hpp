@@ -5,10 +5,11 @@
 // journaled rows), and a file that appears only when complete.
 #pragma once
 
-#include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "atomic_output.hpp"
 #include "sweep_runner.hpp"
 
 namespace finger_sweep {
@@ -30,38 +31,36 @@ struct RowDigest {
 /// the numbers round-trip exactly. False when the row has too few fields.
 bool digestCsvRow(const std::string& row, RowDigest& out);
 
-/// A file written to a temporary name next to its destination and renamed
-/// there by commit(): a failed or interrupted sweep leaves no partial file
-/// and keeps an earlier one. The temporary file is created by open(), before
-/// the sweep runs, so that an unwritable destination is found at once.
+/// The sweep's files (the CSV, a merged file) through the one atomic writer
+/// of both programs (apps/common/atomic_output.hpp): a temporary file next
+/// to the destination, synced and renamed by commit(), so that a failed or
+/// interrupted sweep leaves no partial file and keeps an earlier one; "-"
+/// is standard output. The temporary file is created by open(), before the
+/// sweep runs, so that an unwritable destination is found at once.
 class AtomicOutputFile {
  public:
-  AtomicOutputFile() = default;
-  ~AtomicOutputFile();
-  AtomicOutputFile(const AtomicOutputFile&) = delete;
-  AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
-
-  /// Checks the destination (not a directory, its folder exists) and
-  /// creates the temporary file. Throws UsageError naming `what` (the flag
-  /// or argument that gave the path).
-  void open(const std::string& path, const std::string& what = "--out");
-  /// Writes text to the temporary file. Throws std::runtime_error when
-  /// writing fails (the temporary file is removed).
-  void append(const std::string& text);
-  /// Appends the text, flushes, syncs, closes and renames onto the
-  /// destination, then syncs the folder, so that the new name is on the
-  /// disk before anything it replaces (a journal) is removed. Throws
-  /// std::runtime_error when writing fails (the temporary file is removed).
-  void commit(const std::string& text = {});
+  /// Checks the destination and creates the temporary file. Throws
+  /// UsageError (OutputPathError) naming `what` (the flag or argument that
+  /// gave the path).
+  void open(const std::string& path, const std::string& what = "--out") { out_.emplace(path, what); }
+  /// Writes text (buffered). Throws OutputWriteError.
+  void append(const std::string& text) { out_->write(text); }
+  /// Appends the text, then syncs and renames onto the destination and
+  /// syncs its folder, so that the new name is on the disk before anything
+  /// it replaces (a journal) is removed. Throws OutputWriteError (the
+  /// temporary file is then removed).
+  void commit(const std::string& text = {}) {
+    out_->write(text);
+    out_->commit();
+  }
+  bool toStandardOutput() const noexcept { return out_ && out_->toStandardOutput(); }
 
   /// Removes the temporary files of `path` that killed sweeps left behind
   /// (SIGKILL, a power cut): those whose process no longer runs.
-  static void removeStale(const std::string& path);
+  static void removeStale(const std::string& path) { fingersmc::cli::AtomicOutput::removeStale(path); }
 
  private:
-  std::string path_;
-  std::string temp_path_;
-  std::FILE* file_ = nullptr;
+  std::optional<fingersmc::cli::AtomicOutput> out_;
 };
 
 }  // namespace finger_sweep

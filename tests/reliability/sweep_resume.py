@@ -170,7 +170,7 @@ def kill_points(base, rows_of):
               % (len(records), " (%s)" % problems[0] if problems else ""))
         threads = str(1 + i % 3)
         code, _o, err = sweep(["--resume", "--threads", threads], out)
-        stale = [f for f in os.listdir(D) if f.startswith("killed.csv.tmp.")]
+        stale = [f for f in os.listdir(D) if f.startswith(".killed.csv.") and f.endswith(".tmp")]
         check(landed and code == 0 and read(out) == base and not os.path.exists(out + ".journal") and not stale,
               "  --resume --threads %s: the file equals the uninterrupted one; journal and killed temporary file "
               "removed%s" % (threads, "" if code == 0 else ": exit %d %s" % (code, err.strip())))
@@ -183,7 +183,7 @@ def signals(base):
         name = "SIGINT" if sig == signal.SIGINT else "SIGTERM"
         m = re.match(r"^finger_sweep: stopped by %s: (\d+) of %d runs kept in (\S+); .*--resume" % (name, RUNS), err)
         kept = journal_records(out + ".journal")
-        temps = [f for f in os.listdir(D) if f.startswith("sig.csv.tmp.")]
+        temps = [f for f in os.listdir(D) if f.startswith(".sig.csv.") and f.endswith(".tmp")]
         check(code == status and one_line(err) and m and int(m.group(1)) == kept and m.group(2) == out + ".journal",
               "%s: exit %d, one line naming the %s runs kept and the journal (%r)" % (name, status, kept, err.strip()))
         check(kept > 0 and not os.path.exists(out) and not temps,
@@ -321,7 +321,7 @@ def shards(base):
         p = subprocess.run([EXE, "merge", mo] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         err = p.stderr.decode()
         check(p.returncode == 2 and one_line(err) and re.search(pattern, err) and not os.path.exists(mo) and
-              not [f for f in os.listdir(D) if f.startswith("bad_merge_") and ".tmp." in f],
+              not [f for f in os.listdir(D) if f.startswith(".bad_merge_") and f.endswith(".tmp")],
               "merge refuses %s: exit 2, one line, nothing written (%r)" % (label, err.strip()))
 
 
