@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Bad input through the real command-line programs (issue 5).
+"""Bad input through the real command-line programs: each case gives one
+line, exit status 2, and touches no file.
 
 Every case runs finger_sim (or finger_sweep) in a fresh scratch folder that
 holds a pre-existing output file, and checks that:
