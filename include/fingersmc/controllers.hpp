@@ -96,6 +96,21 @@ struct EnumNames<FilterDiscretization> {
                                       {FilterDiscretization::backward_euler, "backward-euler"}};
 };
 
+namespace detail {
+/// Lambda and Gamma, the sliding surface and reaching gains that both
+/// sliding-mode controllers have: the same keys, so one flag sets either.
+template <class Options, class Scalar>
+constexpr auto slidingSurfaceTunables() {
+  return std::make_tuple(
+      TunableField<Options, JointVector<Scalar>>{"lambda", "lambda_per_s", "lambda", &Options::lambda_per_s,
+                                                 "1/s", FieldDomain::positive,
+                                                 "Sliding-surface slopes Lambda (paper eq. 5)"},
+      TunableField<Options, JointVector<Scalar>>{"gamma", "gamma_per_s", "gamma", &Options::gamma_per_s,
+                                                 "1/s", FieldDomain::positive,
+                                                 "Reaching gains Gamma (paper eq. 16)"});
+}
+}  // namespace detail
+
 /// What the rest of the library knows of a controller (specialized below).
 template <class Controller>
 struct ControllerTraits;
@@ -109,26 +124,22 @@ struct ControllerTraits<SlidingModeController<Scalar>> {
       "the paper's sliding-mode controller (paper eqs. 5, 15, 16; spec 5)";
   static constexpr bool kHasSlidingVariable = true;
   static constexpr auto tunables() {
-    return std::make_tuple(
-        TunableField<Options, JointVector<Scalar>>{"lambda", "lambda_per_s", "lambda", &Options::lambda_per_s,
-                                                   "1/s", FieldDomain::positive,
-                                                   "Sliding-surface slopes Lambda (paper eq. 5)"},
-        TunableField<Options, JointVector<Scalar>>{"gamma", "gamma_per_s", "gamma", &Options::gamma_per_s,
-                                                   "1/s", FieldDomain::positive,
-                                                   "Reaching gains Gamma (paper eq. 16)"},
-        TunableField<Options, Scalar>{"filter-tau", "filter_tau_s", "T", &Options::filter_tau_s, "s",
-                                      FieldDomain::non_negative,
-                                      "Time constant T of the equivalent-control filter, 0: no filtering "
-                                      "(paper eq. 15)"},
-        TunableField<Options, FilterStart>{"init-ueq", "filter_start", "filter start", &Options::filter_start,
-                                           "", FieldDomain::any,
-                                           "Start of the filter state u_eq_hat and u_-1: G(theta(0)) of the "
-                                           "controller's model, or 0 (spec 7)"},
-        TunableField<Options, FilterDiscretization>{
-            "filter-discretization", "discretization", "filter", &Options::discretization, "",
-            FieldDomain::any,
-            "Discretization of the equivalent-control filter: exact zero-order hold (spec 5) or backward "
-            "Euler"});
+    return std::tuple_cat(
+        detail::slidingSurfaceTunables<Options, Scalar>(),
+        std::make_tuple(
+            TunableField<Options, Scalar>{"filter-tau", "filter_tau_s", "T", &Options::filter_tau_s, "s",
+                                          FieldDomain::non_negative,
+                                          "Time constant T of the equivalent-control filter, 0: no filtering "
+                                          "(paper eq. 15)"},
+            TunableField<Options, FilterStart>{
+                "init-ueq", "filter_start", "filter start", &Options::filter_start, "", FieldDomain::any,
+                "Start of the filter state u_eq_hat and u_-1: G(theta(0)) of the "
+                "controller's model, or 0 (spec 7)"},
+            TunableField<Options, FilterDiscretization>{
+                "filter-discretization", "discretization", "filter", &Options::discretization, "",
+                FieldDomain::any,
+                "Discretization of the equivalent-control filter: exact zero-order hold (spec 5) or backward "
+                "Euler"}));
   }
 };
 
@@ -142,16 +153,11 @@ struct ControllerTraits<ModelSlidingModeController<Scalar>> {
       "eqs. 12-14)";
   static constexpr bool kHasSlidingVariable = true;
   static constexpr auto tunables() {
-    return std::make_tuple(
-        TunableField<Options, JointVector<Scalar>>{"lambda", "lambda_per_s", "lambda", &Options::lambda_per_s,
-                                                   "1/s", FieldDomain::positive,
-                                                   "Sliding-surface slopes Lambda (paper eq. 5)"},
-        TunableField<Options, JointVector<Scalar>>{"gamma", "gamma_per_s", "gamma", &Options::gamma_per_s,
-                                                   "1/s", FieldDomain::positive,
-                                                   "Reaching gains Gamma (paper eq. 16)"},
-        TunableField<Options, JointVector<Scalar>>{
+    return std::tuple_cat(
+        detail::slidingSurfaceTunables<Options, Scalar>(),
+        std::make_tuple(TunableField<Options, JointVector<Scalar>>{
             "boundary-layer", "boundary_layer_rad_s", "boundary layer", &Options::boundary_layer_rad_s,
-            "rad/s", FieldDomain::positive, "Boundary-layer widths Phi on sigma (paper eq. 14)"});
+            "rad/s", FieldDomain::positive, "Boundary-layer widths Phi on sigma (paper eq. 14)"}));
   }
 };
 
