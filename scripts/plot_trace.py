@@ -32,6 +32,7 @@ DATA_COLUMNS = ("t_s", "mcp_deg", "pip_deg", "dip_deg")
 JOINTS = ("MCP", "PIP", "DIP")
 DEFAULT_LENGTHS_M = (0.038, 0.021, 0.016)  # spec 2, Table 1
 RAD_TO_DEG = 180.0 / math.pi
+COLORS = ("tab:blue", "tab:orange", "tab:green")
 
 
 class InputError(Exception):
@@ -100,9 +101,7 @@ def fault_onset(t, tau):
     return None
 
 
-def main(argv):
-    here = os.path.dirname(os.path.abspath(__file__))
-    default_data = os.path.normpath(os.path.join(here, "..", "data", "index_finger_closing.csv"))
+def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("trace", help="finger_sim trace CSV")
     p.add_argument("--data", default=None,
@@ -112,81 +111,117 @@ def main(argv):
     p.add_argument("--lengths", default=None,
                    help="link lengths L1,L2,L3 [m] for the reference fingertip (default: Table 1)")
     p.add_argument("--dpi", type=int, default=120, help="resolution of the PNGs (default 120)")
-    args = p.parse_args(argv)
+    return p.parse_args(argv)
 
-    try:
-        lengths = DEFAULT_LENGTHS_M
-        if args.lengths is not None:
-            try:
-                lengths = tuple(float(v) for v in args.lengths.split(","))
-            except ValueError:
-                raise InputError(f"--lengths: expected three numbers (got {args.lengths!r})")
-            if len(lengths) != 3 or not all(v > 0 and math.isfinite(v) for v in lengths):
-                raise InputError(f"--lengths: expected three positive numbers (got {args.lengths!r})")
-        tr = read_csv(args.trace, TRACE_COLUMNS, "trace")
-        data_path = args.data
-        if data_path is None and os.path.isfile(default_data):
-            data_path = default_data
-        data = None
-        if data_path is not None and data_path != "none":
-            data = read_csv(data_path, DATA_COLUMNS, "reference data")
-        outdir = args.outdir if args.outdir is not None else (os.path.dirname(args.trace) or ".")
-        # Created only once every input has been read, so that bad input
-        # leaves nothing behind.
-        if os.path.exists(outdir) and not os.path.isdir(outdir):
-            raise InputError(f"--outdir: '{outdir}' exists and is not a folder")
+
+def parse_lengths(text):
+    """The --lengths value: Table 1's lengths when not given."""
+    lengths = DEFAULT_LENGTHS_M
+    if text is not None:
         try:
-            os.makedirs(outdir, exist_ok=True)
-        except OSError as e:
-            raise InputError(f"--outdir: cannot create folder '{outdir}': {e.strerror}")
-    except InputError as e:
-        print(f"plot_trace.py: {e}", file=sys.stderr)
-        return 2
+            lengths = tuple(float(v) for v in text.split(","))
+        except ValueError:
+            raise InputError(f"--lengths: expected three numbers (got {text!r})")
+        if len(lengths) != 3 or not all(v > 0 and math.isfinite(v) for v in lengths):
+            raise InputError(f"--lengths: expected three positive numbers (got {text!r})")
+    return lengths
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    t = tr["t"]
-    colors = ("tab:blue", "tab:orange", "tab:green")
-    written = []
+def read_reference_data(data_arg):
+    """The reference data for Fig. 6, or None when there is none to plot."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    default_data = os.path.normpath(os.path.join(here, "..", "data", "index_finger_closing.csv"))
+    data_path = data_arg
+    if data_path is None and os.path.isfile(default_data):
+        data_path = default_data
+    data = None
+    if data_path is not None and data_path != "none":
+        data = read_csv(data_path, DATA_COLUMNS, "reference data")
+    return data
 
-    def save(fig, name):
-        path = os.path.join(outdir, name)
+
+def make_outdir(args):
+    """The output folder, created when missing."""
+    outdir = args.outdir if args.outdir is not None else (os.path.dirname(args.trace) or ".")
+    if os.path.exists(outdir) and not os.path.isdir(outdir):
+        raise InputError(f"--outdir: '{outdir}' exists and is not a folder")
+    try:
+        os.makedirs(outdir, exist_ok=True)
+    except OSError as e:
+        raise InputError(f"--outdir: cannot create folder '{outdir}': {e.strerror}")
+    return outdir
+
+
+def read_inputs(args):
+    """Every input checked: (lengths, trace, data, outdir); InputError on bad input."""
+    lengths = parse_lengths(args.lengths)
+    tr = read_csv(args.trace, TRACE_COLUMNS, "trace")
+    data = read_reference_data(args.data)
+    # Created only once every input has been read, so that bad input
+    # leaves nothing behind.
+    outdir = make_outdir(args)
+    return lengths, tr, data, outdir
+
+
+class FigureWriter:
+    """Saves each figure as a PNG in the output folder and keeps its path,
+    so that main can list what was written."""
+
+    def __init__(self, plt, outdir, dpi):
+        self.plt = plt
+        self.outdir = outdir
+        self.dpi = dpi
+        self.written = []
+
+    def save(self, fig, name):
+        path = os.path.join(self.outdir, name)
         fig.tight_layout()
-        fig.savefig(path, dpi=args.dpi)
-        plt.close(fig)
-        written.append(path)
+        fig.savefig(path, dpi=self.dpi)
+        self.plt.close(fig)
+        self.written.append(path)
 
-    # Fig. 6: the sixth-order fit (the trace's theta_ref) against the data.
+
+def mark_onset(ax, onset):
+    """A dotted line at the fault onset, when the run has a fault."""
+    if onset is not None:
+        ax.axvline(onset, color="gray", linestyle=":", linewidth=1)
+
+
+# Fig. 6: the sixth-order fit (the trace's theta_ref) against the data.
+def plot_reference_fit(plt, out, tr, data):
+    t = tr["t"]
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for j in range(3):
-        ax.plot(t, [v * RAD_TO_DEG for v in tr[f"theta_ref_{j + 1}"]], color=colors[j],
+        ax.plot(t, [v * RAD_TO_DEG for v in tr[f"theta_ref_{j + 1}"]], color=COLORS[j],
                 label=f"{JOINTS[j]} fit")
         if data is not None:
-            ax.plot(data["t_s"], data[DATA_COLUMNS[j + 1]], "o", color=colors[j], markersize=5,
+            ax.plot(data["t_s"], data[DATA_COLUMNS[j + 1]], "o", color=COLORS[j], markersize=5,
                     markerfacecolor="none", label=f"{JOINTS[j]} data")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("joint angle [deg]")
     ax.set_title("Reference: polynomial fit to the sampled joint angles (paper Fig. 6)")
     ax.grid(True, alpha=0.3)
     ax.legend(ncol=3, fontsize=8)
-    save(fig, "fig6_reference_fit.png")
+    out.save(fig, "fig6_reference_fit.png")
 
-    # Fig. 7: the PIP friction fault torque.
-    onset = fault_onset(t, tr["tau_fault_2"])
+
+# Fig. 7: the PIP friction fault torque.
+def plot_fault_torque(plt, out, tr, onset):
+    t = tr["t"]
     fig, ax = plt.subplots(figsize=(7, 3.2))
     ax.plot(t, [v * 1e3 for v in tr["tau_fault_2"]], color="tab:red")
-    if onset is not None:
-        ax.axvline(onset, color="gray", linestyle=":", linewidth=1)
+    mark_onset(ax, onset)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("tau_fault,2 [mN m]")
     ax.set_title("PIP Coulomb friction fault torque (paper Fig. 7, eq. 17)"
                  + ("" if onset is not None else ": no fault in this run"))
     ax.grid(True, alpha=0.3)
-    save(fig, "fig7_fault_torque.png")
+    out.save(fig, "fig7_fault_torque.png")
 
-    # Fig. 8: reference and actual angles, and the tracking errors.
+
+# Fig. 8: reference and actual angles, and the tracking errors.
+def plot_joint_angles(plt, out, tr, onset):
+    t = tr["t"]
     fig, axes = plt.subplots(3, 2, figsize=(10, 7.5), sharex=True)
     for j in range(3):
         ref = [v * RAD_TO_DEG for v in tr[f"theta_ref_{j + 1}"]]
@@ -194,14 +229,13 @@ def main(argv):
         err = [r - a for r, a in zip(ref, act)]
         ax = axes[j][0]
         ax.plot(t, ref, color="black", linestyle="--", linewidth=1.2, label="reference")
-        ax.plot(t, act, color=colors[j], linewidth=1.0, label="actual")
+        ax.plot(t, act, color=COLORS[j], linewidth=1.0, label="actual")
         ax.set_ylabel(f"{JOINTS[j]} [deg]")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="upper left")
         ax = axes[j][1]
-        ax.plot(t, err, color=colors[j], linewidth=1.0)
-        if onset is not None:
-            ax.axvline(onset, color="gray", linestyle=":", linewidth=1)
+        ax.plot(t, err, color=COLORS[j], linewidth=1.0)
+        mark_onset(ax, onset)
         ax.set_ylabel(f"{JOINTS[j]} error [deg]")
         ax.grid(True, alpha=0.3)
         peak = max(abs(e) for e in err)
@@ -209,19 +243,27 @@ def main(argv):
     axes[0][0].set_title("Joint angles (paper Fig. 8)")
     axes[2][0].set_xlabel("time [s]")
     axes[2][1].set_xlabel("time [s]")
-    save(fig, "fig8_joint_angles.png")
+    out.save(fig, "fig8_joint_angles.png")
 
-    # Fig. 9: fingertip path, the reference from theta_ref (spec 1).
-    ref_tip = [forward_tip(a, b, c, lengths)
-               for a, b, c in zip(tr["theta_ref_1"], tr["theta_ref_2"], tr["theta_ref_3"])]
-    fig, (ax, axd) = plt.subplots(1, 2, figsize=(11, 5.2), gridspec_kw={"width_ratios": [1.2, 1]})
-    for k in (0, len(t) - 1):
+
+# The finger sketched at the first and the last sample, under the paths.
+def draw_finger_postures(ax, tr, lengths):
+    for k in (0, len(tr["t"]) - 1):
         th = (tr["theta_1"][k], tr["theta_2"][k], tr["theta_3"][k])
         pts = finger_points(th, lengths)
         ax.plot([p[0] * 1e3 for p in pts], [p[1] * 1e3 for p in pts], "-", color="lightgray",
                 linewidth=5, solid_capstyle="round", zorder=0)
         ax.plot([p[0] * 1e3 for p in pts], [p[1] * 1e3 for p in pts], "o", color="gray",
                 markersize=3, zorder=1)
+
+
+# Fig. 9: fingertip path, the reference from theta_ref (spec 1).
+def plot_fingertip_path(plt, out, tr, lengths, onset):
+    t = tr["t"]
+    ref_tip = [forward_tip(a, b, c, lengths)
+               for a, b, c in zip(tr["theta_ref_1"], tr["theta_ref_2"], tr["theta_ref_3"])]
+    fig, (ax, axd) = plt.subplots(1, 2, figsize=(11, 5.2), gridspec_kw={"width_ratios": [1.2, 1]})
+    draw_finger_postures(ax, tr, lengths)
     ax.plot([p[0] * 1e3 for p in ref_tip], [p[1] * 1e3 for p in ref_tip], "--", color="black",
             linewidth=1.5, label="reference")
     ax.plot([v * 1e3 for v in tr["tip_x"]], [v * 1e3 for v in tr["tip_y"]], color="tab:red",
@@ -236,19 +278,21 @@ def main(argv):
     dev = [math.hypot(x - rx, y - ry) * 1e6
            for (rx, ry), x, y in zip(ref_tip, tr["tip_x"], tr["tip_y"])]
     axd.plot(t, dev, color="tab:red", linewidth=1.0)
-    if onset is not None:
-        axd.axvline(onset, color="gray", linestyle=":", linewidth=1)
+    mark_onset(axd, onset)
     axd.set_xlabel("time [s]")
     axd.set_ylabel("|tip - reference tip| [um]")
     axd.set_title(f"Fingertip deviation, max {max(dev):.0f} um", fontsize=10)
     axd.grid(True, alpha=0.3)
-    save(fig, "fig9_fingertip_path.png")
+    out.save(fig, "fig9_fingertip_path.png")
 
-    # Fig. 10: tendon forces.
+
+# Fig. 10: tendon forces.
+def plot_tendon_forces(plt, out, tr, onset):
+    t = tr["t"]
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     for j in range(3):
-        ax1.plot(t, tr[f"F_flex_{j + 1}"], color=colors[j], label=f"F_{j + 1} (link {j + 1})")
-        ax2.plot(t, tr[f"F_ext_{j + 1}"], color=colors[j], label=f"F'_{j + 1} (link {j + 1})")
+        ax1.plot(t, tr[f"F_flex_{j + 1}"], color=COLORS[j], label=f"F_{j + 1} (link {j + 1})")
+        ax2.plot(t, tr[f"F_ext_{j + 1}"], color=COLORS[j], label=f"F'_{j + 1} (link {j + 1})")
     ax1.set_ylabel("flexor force [N]")
     ax2.set_ylabel("extensor force [N]")
     ax2.set_xlabel("time [s]")
@@ -256,11 +300,33 @@ def main(argv):
     for ax in (ax1, ax2):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-        if onset is not None:
-            ax.axvline(onset, color="gray", linestyle=":", linewidth=1)
-    save(fig, "fig10_tendon_forces.png")
+        mark_onset(ax, onset)
+    out.save(fig, "fig10_tendon_forces.png")
 
-    for path in written:
+
+def main(argv):
+    args = parse_args(argv)
+    try:
+        lengths, tr, data, outdir = read_inputs(args)
+    except InputError as e:
+        print(f"plot_trace.py: {e}", file=sys.stderr)
+        return 2
+
+    # Imported only once the inputs are checked, so that bad input is
+    # refused before matplotlib is loaded.
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = FigureWriter(plt, outdir, args.dpi)
+    plot_reference_fit(plt, out, tr, data)
+    onset = fault_onset(tr["t"], tr["tau_fault_2"])
+    plot_fault_torque(plt, out, tr, onset)
+    plot_joint_angles(plt, out, tr, onset)
+    plot_fingertip_path(plt, out, tr, lengths, onset)
+    plot_tendon_forces(plt, out, tr, onset)
+
+    for path in out.written:
         print(path)
     return 0
 

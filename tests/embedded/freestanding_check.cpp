@@ -81,20 +81,11 @@ void expectFinite(const char* what, float x) {
   }
 }
 
-}  // namespace
+using namespace fingersmc;
+using F = float;
 
-int main() {
-  using namespace fingersmc;
-  using F = float;
-  const Params<F> params;
-  if (!validate(params).ok()) ++failures;
-  const Model<F> model(params);
-  const JointVector<F> theta(F(0.3), F(0.5), F(0.2));
-  const JointVector<F> omega(F(1.0), F(-0.5), F(2.0));
-  const JointVector<F> alpha(F(3.0), F(1.0), F(-2.0));
-  const Trig<F> t(theta);
-
-  // kinematics.hpp
+// kinematics.hpp
+void checkKinematics(const Model<F>& model, const Trig<F>& t) {
   const FingerPoints<F> pts = jointPositions(model, t);
   expectFinite("jointPositions", pts.tip);
   expectFinite("fingertipPosition", fingertipPosition(model, t));
@@ -107,8 +98,12 @@ int main() {
   expectFinite("centreOfMassJacobian", centreOfMassJacobian(model, t, 1));
   expectFinite("flexorAttachmentJacobian", flexorAttachmentJacobian(model, t, 0));
   expectFinite("extensorAttachmentJacobian", extensorAttachmentJacobian(model, t, 2));
+}
 
-  // dynamics.hpp, spd_solve.hpp
+// dynamics.hpp, spd_solve.hpp. Returns the inverse-dynamics torque, the
+// input of the tendon and filter checks.
+JointVector<F> checkDynamics(const Model<F>& model, const Trig<F>& t, const JointVector<F>& theta,
+                             const JointVector<F>& omega, const JointVector<F>& alpha) {
   const JointMatrix<F> M = massMatrix(model, t);
   expectFinite("massMatrix", M);
   expectFinite("coriolisCentrifugal", coriolisCentrifugal(model, t, omega));
@@ -126,8 +121,13 @@ int main() {
   if (!ldlt.positive()) ++failures;
   expectFinite("Ldlt3::inverse", ldlt.inverse());
   expectFinite("solveSpd3", solveSpd3(M, u));
+  return u;
+}
 
-  // tendons.hpp, params.hpp
+// tendons.hpp, params.hpp. Leaves the allocated forces in `forces`, which
+// the controller check then passes to step().
+void checkTendons(const Params<F>& params, const Model<F>& model, const Trig<F>& t,
+                  const JointVector<F>& theta, const JointVector<F>& u, TendonForces<F>& forces) {
   const TendonMap<F> R = tendonMap(model, t);
   expectFinite("tendonMap", R.flexor);
   expectFinite("flexorForcesAppendixB", flexorForcesAppendixB(params, theta, u));
@@ -135,17 +135,21 @@ int main() {
   expectFinite("tendonLeverArm", tendonLeverArm(params, 1));
   const AllocationOptions<F> allocation;
   if (!validate(allocation).ok()) ++failures;
-  TendonForces<F> forces;
   if (allocateTendonForces(R, u, allocation, forces) == Status::invalid_argument) ++failures;
   expectFinite("allocateTendonForces", R.jointTorques(forces));
+}
 
-  // filter.hpp, safety.hpp, status.hpp
+// filter.hpp, safety.hpp, status.hpp
+void checkFilterSafetyStatus(const JointVector<F>& u) {
   expectFinite("filterPole", filterPole(FilterDiscretization::zero_order_hold, F(1e-3), F(1e-3)));
   expectFinite("filterStep", filterStep(F(0.5), u, u));
   if (!validate(SafetyLimits<F>{}).ok()) ++failures;
   if (toString(Status::clipped)[0] != 'c') ++failures;
+}
 
-  // reference.hpp, sliding_mode.hpp
+// reference.hpp, sliding_mode.hpp
+void checkReferenceAndController(const JointVector<F>& theta, const JointVector<F>& omega,
+                                 TendonForces<F>& forces) {
   PolynomialReference<F> reference;
   reference.order = 2;
   reference.t_end_s = F(1);
@@ -165,6 +169,25 @@ int main() {
   expectFinite("SlidingModeController::step (forces)", controller.step(x, ref, forces));
   expectFinite("tendon forces", forces.flexor + forces.extensor);
   if (controller.fault()) ++failures;
+}
+
+}  // namespace
+
+int main() {
+  const Params<F> params;
+  if (!validate(params).ok()) ++failures;
+  const Model<F> model(params);
+  const JointVector<F> theta(F(0.3), F(0.5), F(0.2));
+  const JointVector<F> omega(F(1.0), F(-0.5), F(2.0));
+  const JointVector<F> alpha(F(3.0), F(1.0), F(-2.0));
+  const Trig<F> t(theta);
+
+  checkKinematics(model, t);
+  const JointVector<F> u = checkDynamics(model, t, theta, omega, alpha);
+  TendonForces<F> forces;
+  checkTendons(params, model, t, theta, u, forces);
+  checkFilterSafetyStatus(u);
+  checkReferenceAndController(theta, omega, forces);
 
   if (failures != 0) {
     std::printf("freestanding_check: %d failure(s)\n", failures);

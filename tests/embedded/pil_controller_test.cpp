@@ -143,6 +143,105 @@ PilError caught(F f) {
   return PilError(PilFault::io, -1, "");
 }
 
+using std::chrono::milliseconds;
+
+/// The host's side of a session: the handshake, then `steps` samples.
+void handshakeAndStep(ScriptedFirmware& fw, long steps) {
+  pil::PilController c(fw, milliseconds(50), milliseconds(200));
+  c.handshake(pil::SmcOptions{});
+  for (long k = 0; k < steps; ++k) c.step(k, stateAt(0.1f), ReferenceSample<float>{});
+}
+
+// Each check below sets one ScriptedFirmware knob and expects the fault and
+// the message that name that broken rule (and the sample, or "during
+// set-up").
+
+void checkProtocolVersion() {
+  ScriptedFirmware fw;
+  fw.version = 2;
+  const PilError e = caught([&] { handshakeAndStep(fw, 0); });
+  CHECK(e.fault() == PilFault::protocol);
+  CHECK(std::string(e.what()) ==
+        "pil: the firmware speaks protocol version 2, this host version 1 during set-up");
+}
+
+void checkCInterfaceMissing() {
+  ScriptedFirmware fw;  // announces the SMC as a C++ class only
+  pil::PilController c(fw, milliseconds(50), milliseconds(200));
+  const PilError e = caught([&] { c.handshake(pil::SmcOptions{}, pil::PilInterface::c); });
+  CHECK(e.fault() == PilFault::protocol);
+  CHECK(std::string(e.what()) ==
+        "pil: the firmware does not run the paper's SMC through the C interface during set-up");
+}
+
+void checkScalarType() {
+  ScriptedFirmware fw;
+  fw.scalar = FINGERSMC_PIL_SCALAR_FLOAT64;
+  CHECK(caught([&] { handshakeAndStep(fw, 0); }).fault() == PilFault::protocol);
+}
+
+void checkOptionsDigest() {
+  ScriptedFirmware fw;
+  fw.digest_offset = 1;
+  const PilError e = caught([&] { handshakeAndStep(fw, 0); });
+  CHECK(e.fault() == PilFault::protocol);
+  CHECK(std::string(e.what()).find("runs other options than the host sent") != std::string::npos);
+}
+
+void checkAnswerForAnotherSample() {
+  ScriptedFirmware fw;
+  fw.answer_k_offset = 1;
+  const PilError e = caught([&] { handshakeAndStep(fw, 3); });
+  CHECK(e.fault() == PilFault::sequence);
+  CHECK(std::string(e.what()) == "pil: the firmware answered sample 1 at sample 0");
+}
+
+void checkNoAnswer() {
+  ScriptedFirmware fw;
+  fw.silent_on_state = true;
+  const PilError e = caught([&] { handshakeAndStep(fw, 3); });
+  CHECK(e.fault() == PilFault::timeout);
+  CHECK(e.sample() == 0);
+  CHECK(std::string(e.what()) ==
+        "pil: the firmware did not answer within 50 ms (scripted firmware) at sample 0");
+}
+
+void checkLinkFailsWhileSending() {
+  ScriptedFirmware fw;
+  fw.gone_on_state = true;
+  const PilError e = caught([&] { handshakeAndStep(fw, 3); });
+  CHECK(e.fault() == PilFault::target_exited);
+  CHECK(std::string(e.what()) == "pil: the target went away at sample 0");
+}
+
+void checkErrorMessage() {
+  ScriptedFirmware fw;
+  fw.error_on_state = true;
+  const PilError e = caught([&] { handshakeAndStep(fw, 3); });
+  CHECK(e.fault() == PilFault::firmware_error);
+  CHECK(std::string(e.what()).find("rejected the host's state frame: state before options (error code 6") !=
+        std::string::npos);
+}
+
+void checkWrongMessageType() {
+  ScriptedFirmware fw;
+  fw.reset_ack_for_state = true;
+  const PilError e = caught([&] { handshakeAndStep(fw, 3); });
+  CHECK(e.fault() == PilFault::protocol);
+  CHECK(std::string(e.what()) == "pil: expected a command message, the firmware sent reset-ack at sample 0");
+}
+
+void checkNoHandshake() {
+  ScriptedFirmware fw;
+  fw.silent_on_hello = true;
+  pil::PilController c(fw, milliseconds(50), milliseconds(1200));
+  const PilError e = caught([&] { c.handshake(pil::SmcOptions{}); });
+  CHECK(e.fault() == PilFault::timeout);
+  CHECK(std::string(e.what()) ==
+        "pil: the firmware did not answer the hello within 1200 ms (scripted firmware) during set-up");
+  CHECK(fw.hellos == 3);  // at 0, 500 and 1000 ms
+}
+
 }  // namespace
 
 TEST_CASE("PilController runs the protocol with a conforming firmware", "[pil]") {
@@ -162,89 +261,16 @@ TEST_CASE("PilController runs the protocol with a conforming firmware", "[pil]")
 }
 
 TEST_CASE("PilController names each protocol fault and its sample", "[pil]") {
-  using std::chrono::milliseconds;
-  auto run = [](ScriptedFirmware& fw, long steps) {
-    pil::PilController c(fw, milliseconds(50), milliseconds(200));
-    c.handshake(pil::SmcOptions{});
-    for (long k = 0; k < steps; ++k) c.step(k, stateAt(0.1f), ReferenceSample<float>{});
-  };
-  SECTION("protocol version") {
-    ScriptedFirmware fw;
-    fw.version = 2;
-    const PilError e = caught([&] { run(fw, 0); });
-    CHECK(e.fault() == PilFault::protocol);
-    CHECK(std::string(e.what()) ==
-          "pil: the firmware speaks protocol version 2, this host version 1 during set-up");
-  }
-  SECTION("the C interface asked of a firmware without it") {
-    ScriptedFirmware fw;  // announces the SMC as a C++ class only
-    pil::PilController c(fw, milliseconds(50), milliseconds(200));
-    const PilError e = caught([&] { c.handshake(pil::SmcOptions{}, pil::PilInterface::c); });
-    CHECK(e.fault() == PilFault::protocol);
-    CHECK(std::string(e.what()) ==
-          "pil: the firmware does not run the paper's SMC through the C interface during set-up");
-  }
-  SECTION("scalar type") {
-    ScriptedFirmware fw;
-    fw.scalar = FINGERSMC_PIL_SCALAR_FLOAT64;
-    CHECK(caught([&] { run(fw, 0); }).fault() == PilFault::protocol);
-  }
-  SECTION("options digest") {
-    ScriptedFirmware fw;
-    fw.digest_offset = 1;
-    const PilError e = caught([&] { run(fw, 0); });
-    CHECK(e.fault() == PilFault::protocol);
-    CHECK(std::string(e.what()).find("runs other options than the host sent") != std::string::npos);
-  }
-  SECTION("answer for another sample") {
-    ScriptedFirmware fw;
-    fw.answer_k_offset = 1;
-    const PilError e = caught([&] { run(fw, 3); });
-    CHECK(e.fault() == PilFault::sequence);
-    CHECK(std::string(e.what()) == "pil: the firmware answered sample 1 at sample 0");
-  }
-  SECTION("no answer") {
-    ScriptedFirmware fw;
-    fw.silent_on_state = true;
-    const PilError e = caught([&] { run(fw, 3); });
-    CHECK(e.fault() == PilFault::timeout);
-    CHECK(e.sample() == 0);
-    CHECK(std::string(e.what()) ==
-          "pil: the firmware did not answer within 50 ms (scripted firmware) at sample 0");
-  }
-  SECTION("a link that fails while the host sends") {
-    ScriptedFirmware fw;
-    fw.gone_on_state = true;
-    const PilError e = caught([&] { run(fw, 3); });
-    CHECK(e.fault() == PilFault::target_exited);
-    CHECK(std::string(e.what()) == "pil: the target went away at sample 0");
-  }
-  SECTION("error message") {
-    ScriptedFirmware fw;
-    fw.error_on_state = true;
-    const PilError e = caught([&] { run(fw, 3); });
-    CHECK(e.fault() == PilFault::firmware_error);
-    CHECK(std::string(e.what()).find("rejected the host's state frame: state before options (error code 6") !=
-          std::string::npos);
-  }
-  SECTION("wrong message type") {
-    ScriptedFirmware fw;
-    fw.reset_ack_for_state = true;
-    const PilError e = caught([&] { run(fw, 3); });
-    CHECK(e.fault() == PilFault::protocol);
-    CHECK(std::string(e.what()) ==
-          "pil: expected a command message, the firmware sent reset-ack at sample 0");
-  }
-  SECTION("no handshake at all: hellos repeat until the handshake timeout") {
-    ScriptedFirmware fw;
-    fw.silent_on_hello = true;
-    pil::PilController c(fw, milliseconds(50), milliseconds(1200));
-    const PilError e = caught([&] { c.handshake(pil::SmcOptions{}); });
-    CHECK(e.fault() == PilFault::timeout);
-    CHECK(std::string(e.what()) ==
-          "pil: the firmware did not answer the hello within 1200 ms (scripted firmware) during set-up");
-    CHECK(fw.hellos == 3);  // at 0, 500 and 1000 ms
-  }
+  SECTION("protocol version") { checkProtocolVersion(); }
+  SECTION("the C interface asked of a firmware without it") { checkCInterfaceMissing(); }
+  SECTION("scalar type") { checkScalarType(); }
+  SECTION("options digest") { checkOptionsDigest(); }
+  SECTION("answer for another sample") { checkAnswerForAnotherSample(); }
+  SECTION("no answer") { checkNoAnswer(); }
+  SECTION("a link that fails while the host sends") { checkLinkFailsWhileSending(); }
+  SECTION("error message") { checkErrorMessage(); }
+  SECTION("wrong message type") { checkWrongMessageType(); }
+  SECTION("no handshake at all: hellos repeat until the handshake timeout") { checkNoHandshake(); }
 }
 
 TEST_CASE("QemuTarget reports a missing QEMU, a missing image and a QEMU that exits", "[pil]") {

@@ -48,7 +48,7 @@ using fingersmc::TendonForces;
 /// processor clock, so 40 instructions per count.
 constexpr double kInstructionsPerTick = 1e9 / 25e6;
 
-/// Largest stack a step may use below its caller [bytes] (see compare()).
+/// Largest stack a step may use below its caller [bytes] (see reportStack()).
 constexpr std::uint32_t kStackBudgetBytes = 512;
 
 /// The recorded default scenario: inputs (double and rounded to float) and
@@ -272,74 +272,108 @@ InstructionStats instructionStats(const std::vector<FirmwareSample>& s, double o
   return st;
 }
 
-int compare(const std::string& csv, const std::string& qemu_output, double max_mean_instructions,
-            bool exact) {
-  const Recording rec = recordDefaultScenario(csv);
-  const std::size_t n = rec.state.size();
-  FirmwareTotals totals;
-  const std::vector<FirmwareSample> fw = parseFirmwareOutput(qemu_output, n, totals);
-  const double overhead_ticks = totals.overhead_ticks;
-  const HostRun host_f = runOnFloatInputs<float>(rec);
-  const HostRun host_d = runOnFloatInputs<double>(rec);
-
-  // The reconstruction of the loop's inputs is right when the double
-  // controller on them (unrounded) reproduces the loop's own u_k.
+/// The reconstruction of the loop's inputs is right when the double
+/// controller on them (unrounded) reproduces the loop's own u_k: the
+/// largest |du| over the run.
+double loopReplayDifference(const Recording& rec) {
   SlidingModeController<double> replay_d;
   replay_d.reset(rec.state[0].theta);
   double loop_diff = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < rec.state.size(); ++k) {
     const JointVector<double> u = replay_d.step(rec.state[k], rec.reference[k]);
     loop_diff = std::fmax(loop_diff, (u - rec.u_loop[k]).cwiseAbs().maxCoeff());
   }
+  return loop_diff;
+}
 
-  int failed = 0, status_bad = 0;
-  double same_alone = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    same_alone = std::fmax(same_alone, (fw[k].u_alone - fw[k].u_tendons).cwiseAbs().maxCoeff());
-    status_bad += fw[k].status != 0 || fw[k].fault != 0;
+/// The C interface's u and forces against the C++ step() with forces, both
+/// on the firmware.
+double cInterfaceDifference(const std::vector<FirmwareSample>& fw) {
+  const std::size_t n = fw.size();
+  return std::fmax(maxScaledDifference(n,
+                                       [&](std::size_t k, int i, double& a, double& b) {
+                                         a = fw[k].u_c(i);
+                                         b = fw[k].u_tendons(i);
+                                       }),
+                   std::fmax(maxScaledDifference(n,
+                                                 [&](std::size_t k, int i, double& a, double& b) {
+                                                   a = fw[k].forces_c.flexor(i);
+                                                   b = fw[k].forces.flexor(i);
+                                                 }),
+                             maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
+                               a = fw[k].forces_c.extensor(i);
+                               b = fw[k].forces.extensor(i);
+                             })));
+}
+
+/// The firmware's u (step() with forces) against a host run.
+double uDifference(const std::vector<FirmwareSample>& fw, const HostRun& h) {
+  return maxScaledDifference(fw.size(), [&](std::size_t k, int i, double& a, double& b) {
+    a = fw[k].u_tendons(i);
+    b = h.u[k](i);
+  });
+}
+
+/// The firmware's tendon forces against a host run.
+double forceDifference(const std::vector<FirmwareSample>& fw, const HostRun& h) {
+  const std::size_t n = fw.size();
+  return std::fmax(maxScaledDifference(n,
+                                       [&](std::size_t k, int i, double& a, double& b) {
+                                         a = fw[k].forces.flexor(i);
+                                         b = h.forces[k].flexor(i);
+                                       }),
+                   maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
+                     a = fw[k].forces.extensor(i);
+                     b = h.forces[k].extensor(i);
+                   }));
+}
+
+/// Every figure of agreement compare() reports, measured before any is
+/// printed.
+struct Agreement {
+  double loop_diff = 0.0;   ///< host double replay vs the loop's u_k
+  int status_bad = 0;       ///< firmware samples not ok or faulted
+  double same_alone = 0.0;  ///< firmware step() alone vs step() with forces
+  double c_vs_cpp = 0.0;
+  double u_vs_float = 0.0, f_vs_float = 0.0;
+  double u_vs_double = 0.0, f_vs_double = 0.0;
+  double u_vs_loop = 0.0;
+};
+
+Agreement measureAgreement(const Recording& rec, const std::vector<FirmwareSample>& fw, const HostRun& host_f,
+                           const HostRun& host_d) {
+  Agreement a;
+  a.loop_diff = loopReplayDifference(rec);
+  for (std::size_t k = 0; k < fw.size(); ++k) {
+    a.same_alone = std::fmax(a.same_alone, (fw[k].u_alone - fw[k].u_tendons).cwiseAbs().maxCoeff());
+    a.status_bad += fw[k].status != 0 || fw[k].fault != 0;
   }
   // The C interface is a separate translation unit: the compiler may
   // contract other products into FMAs there, so it is held to the float
   // tolerance, not to bit equality.
-  const double c_vs_cpp =
-      std::fmax(maxScaledDifference(n,
-                                    [&](std::size_t k, int i, double& a, double& b) {
-                                      a = fw[k].u_c(i);
-                                      b = fw[k].u_tendons(i);
-                                    }),
-                std::fmax(maxScaledDifference(n,
-                                              [&](std::size_t k, int i, double& a, double& b) {
-                                                a = fw[k].forces_c.flexor(i);
-                                                b = fw[k].forces.flexor(i);
-                                              }),
-                          maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
-                            a = fw[k].forces_c.extensor(i);
-                            b = fw[k].forces.extensor(i);
-                          })));
-  auto uDiff = [&](const HostRun& h) {
-    return maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
-      a = fw[k].u_tendons(i);
-      b = h.u[k](i);
-    });
-  };
-  auto fDiff = [&](const HostRun& h) {
-    return std::fmax(maxScaledDifference(n,
-                                         [&](std::size_t k, int i, double& a, double& b) {
-                                           a = fw[k].forces.flexor(i);
-                                           b = h.forces[k].flexor(i);
-                                         }),
-                     maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
-                       a = fw[k].forces.extensor(i);
-                       b = h.forces[k].extensor(i);
-                     }));
-  };
-  const double u_vs_float = uDiff(host_f), f_vs_float = fDiff(host_f);
-  const double u_vs_double = uDiff(host_d), f_vs_double = fDiff(host_d);
-  const double u_vs_loop = maxScaledDifference(n, [&](std::size_t k, int i, double& a, double& b) {
-    a = fw[k].u_tendons(i);
-    b = rec.u_loop[k](i);
+  a.c_vs_cpp = cInterfaceDifference(fw);
+  a.u_vs_float = uDifference(fw, host_f);
+  a.f_vs_float = forceDifference(fw, host_f);
+  a.u_vs_double = uDifference(fw, host_d);
+  a.f_vs_double = forceDifference(fw, host_d);
+  a.u_vs_loop = maxScaledDifference(fw.size(), [&](std::size_t k, int i, double& x, double& y) {
+    x = fw[k].u_tendons(i);
+    y = rec.u_loop[k](i);
   });
+  return a;
+}
 
+/// Turns each check into "ok" or "FAILED" for its report line and counts
+/// the failures for the exit status.
+struct Verdicts {
+  int failed = 0;
+  const char* operator()(bool ok) {
+    failed += ok ? 0 : 1;
+    return ok ? "ok" : "FAILED";
+  }
+};
+
+void reportAgreement(const Agreement& a, std::size_t n, bool exact, Verdicts& verdict) {
   // Tolerances, relative to the run's largest |u_i| (or force) per joint:
   // - host float vs firmware, 1e-5: the same float code; newlib's and
   //   glibc's sinf/cosf differ by an ulp on some inputs and the compilers
@@ -356,30 +390,29 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
   //   sin/cos (trig.hpp, no libm), so the float code is the same sequence
   //   of IEEE operations on both: 0.
   const double kTolFloat = exact ? 0.0 : 1e-5, kTolDouble = 1e-4, kTolLoop = 1e-3;
-  auto verdict = [&failed](bool ok) {
-    failed += ok ? 0 : 1;
-    return ok ? "ok" : "FAILED";
-  };
   std::printf("replay: %zu samples of the default scenario (spec 7, exact stick-slip fault)%s\n", n,
               exact ? ", image without FMA contraction: bit equality with the host float" : "");
-  std::printf("  host double controller reproduces the loop's u_k: max |du| %.3g N m  %s\n", loop_diff,
-              verdict(loop_diff <= 1e-12));
-  std::printf("  firmware statuses: %d not ok or faulted  %s\n", status_bad, verdict(status_bad == 0));
-  std::printf("  firmware step() alone == step() with forces: max |du| %.3g  %s\n", same_alone,
-              verdict(same_alone == 0.0));
-  std::printf("  C interface vs C++ step():  %.3g of max|u_i|, F (tol %.0e)  %s\n", c_vs_cpp, kTolFloat,
-              verdict(c_vs_cpp <= kTolFloat));
-  std::printf("  u vs host float:            %.3g of max|u_i| (tol %.0e)  %s\n", u_vs_float, kTolFloat,
-              verdict(u_vs_float <= kTolFloat));
-  std::printf("  forces vs host float:       %.3g of max F (tol %.0e)  %s\n", f_vs_float, kTolFloat,
-              verdict(f_vs_float <= kTolFloat));
-  std::printf("  u vs host double:           %.3g of max|u_i| (tol %.0e)  %s\n", u_vs_double, kTolDouble,
-              verdict(u_vs_double <= kTolDouble));
-  std::printf("  forces vs host double:      %.3g of max F (tol %.0e)  %s\n", f_vs_double, kTolDouble,
-              verdict(f_vs_double <= kTolDouble));
-  std::printf("  u vs closed loop (double):  %.3g of max|u_i| (tol %.0e)  %s\n", u_vs_loop, kTolLoop,
-              verdict(u_vs_loop <= kTolLoop));
+  std::printf("  host double controller reproduces the loop's u_k: max |du| %.3g N m  %s\n", a.loop_diff,
+              verdict(a.loop_diff <= 1e-12));
+  std::printf("  firmware statuses: %d not ok or faulted  %s\n", a.status_bad, verdict(a.status_bad == 0));
+  std::printf("  firmware step() alone == step() with forces: max |du| %.3g  %s\n", a.same_alone,
+              verdict(a.same_alone == 0.0));
+  std::printf("  C interface vs C++ step():  %.3g of max|u_i|, F (tol %.0e)  %s\n", a.c_vs_cpp, kTolFloat,
+              verdict(a.c_vs_cpp <= kTolFloat));
+  std::printf("  u vs host float:            %.3g of max|u_i| (tol %.0e)  %s\n", a.u_vs_float, kTolFloat,
+              verdict(a.u_vs_float <= kTolFloat));
+  std::printf("  forces vs host float:       %.3g of max F (tol %.0e)  %s\n", a.f_vs_float, kTolFloat,
+              verdict(a.f_vs_float <= kTolFloat));
+  std::printf("  u vs host double:           %.3g of max|u_i| (tol %.0e)  %s\n", a.u_vs_double, kTolDouble,
+              verdict(a.u_vs_double <= kTolDouble));
+  std::printf("  forces vs host double:      %.3g of max F (tol %.0e)  %s\n", a.f_vs_double, kTolDouble,
+              verdict(a.f_vs_double <= kTolDouble));
+  std::printf("  u vs closed loop (double):  %.3g of max|u_i| (tol %.0e)  %s\n", a.u_vs_loop, kTolLoop,
+              verdict(a.u_vs_loop <= kTolLoop));
+}
 
+void reportInstructions(const std::vector<FirmwareSample>& fw, double overhead_ticks,
+                        double max_mean_instructions, Verdicts& verdict) {
   const InstructionStats alone =
       instructionStats(fw, overhead_ticks, [](const FirmwareSample& f) { return f.ticks_alone; });
   const InstructionStats tendons =
@@ -398,10 +431,13 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
     std::printf("  budget: mean of step() + allocation <= %.0f  %s\n", max_mean_instructions,
                 verdict(tendons.mean <= max_mean_instructions));
   }
-  // Stack: the deepest the steps wrote below their caller over the run
-  // (painted stack, firmware/replay_main.cpp). The budget keeps room for a
-  // firmware's own frames and interrupts within a few KiB of stack; it
-  // fails when the control path starts to put large objects on the stack.
+}
+
+// Stack: the deepest the steps wrote below their caller over the run
+// (painted stack, firmware/replay_main.cpp). The budget keeps room for a
+// firmware's own frames and interrupts within a few KiB of stack; it
+// fails when the control path starts to put large objects on the stack.
+void reportStack(const FirmwareTotals& totals, Verdicts& verdict) {
   std::printf(
       "stack per step (high-water mark below the caller, painted stack):\n"
       "  step(), with or without allocation  %u B\n"
@@ -409,8 +445,24 @@ int compare(const std::string& csv, const std::string& qemu_output, double max_m
       "  budget: each <= %u B  %s\n",
       totals.stack_cpp_bytes, totals.stack_c_bytes, kStackBudgetBytes,
       verdict(totals.stack_cpp_bytes <= kStackBudgetBytes && totals.stack_c_bytes <= kStackBudgetBytes));
-  std::printf("replay: %s\n", failed == 0 ? "passed" : "FAILED");
-  return failed == 0 ? 0 : 1;
+}
+
+int compare(const std::string& csv, const std::string& qemu_output, double max_mean_instructions,
+            bool exact) {
+  const Recording rec = recordDefaultScenario(csv);
+  const std::size_t n = rec.state.size();
+  FirmwareTotals totals;
+  const std::vector<FirmwareSample> fw = parseFirmwareOutput(qemu_output, n, totals);
+  const HostRun host_f = runOnFloatInputs<float>(rec);
+  const HostRun host_d = runOnFloatInputs<double>(rec);
+
+  const Agreement agreement = measureAgreement(rec, fw, host_f, host_d);
+  Verdicts verdict;
+  reportAgreement(agreement, n, exact, verdict);
+  reportInstructions(fw, totals.overhead_ticks, max_mean_instructions, verdict);
+  reportStack(totals, verdict);
+  std::printf("replay: %s\n", verdict.failed == 0 ? "passed" : "FAILED");
+  return verdict.failed == 0 ? 0 : 1;
 }
 
 }  // namespace

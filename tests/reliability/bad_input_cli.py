@@ -99,6 +99,15 @@ def make_files():
 # expression searched in the message after "<program>: ". {dir} in args
 # stands for the scratch folder.
 def finger_sim_cases():
+    # The groups are concatenated in a fixed order so that --list and the
+    # run report keep the same case order.
+    return (sim_numeric_flag_cases() + sim_erk_steps_cases() + sim_baseline_gain_cases() + sim_choice_flag_cases()
+            + sim_absurd_size_cases() + sim_reference_file_cases() + sim_output_path_cases() + sim_flag_syntax_cases()
+            + sim_config_file_cases())
+
+
+# Numeric flags given a value out of their domain or not a number at all.
+def sim_numeric_flag_cases():
     c = []
     numeric = {
         # flag: invalid values (values the flag accepts, e.g. 0 for
@@ -119,6 +128,24 @@ def finger_sim_cases():
     for flag, values in numeric.items():
         for v in values:
             c.append(("--%s %r" % (flag, v), "sim", ["--%s" % flag, v], r"^--%s\b" % re.escape(flag)))
+    return c
+
+
+# --erk-steps: bad counts with the explicit integrator, and the flag given
+# to an integrator it does not apply to.
+def sim_erk_steps_cases():
+    c = []
+    for v in ["-1", "100001", "1.5", "nan", "abc", ""]:
+        c.append(("--integrator erk --erk-steps %r" % v, "sim", ["--integrator", "erk", "--erk-steps", v],
+                  r"^--erk-steps\b"))
+    c.append(("--erk-steps with cvode", "sim", ["--erk-steps", "8"], r"^--erk-steps: does not apply"))
+    return c
+
+
+# The baselines' gains: bad values with their own controller, and any value
+# with the default controller, which they do not apply to.
+def sim_baseline_gain_cases():
+    c = []
     # The baselines' gains, each with the controller it belongs to (PID gains
     # may be 0: a P, PI or PD controller is valid input).
     baseline = {
@@ -130,19 +157,26 @@ def finger_sim_cases():
         ("pid-kd", "pid"): ["-1e-9", "inf", "abc"],
         ("pid-integral-limit", "pid"): ["-1", "nan", "inf"],
     }
-    for v in ["-1", "100001", "1.5", "nan", "abc", ""]:
-        c.append(("--integrator erk --erk-steps %r" % v, "sim", ["--integrator", "erk", "--erk-steps", v],
-                  r"^--erk-steps\b"))
-    c.append(("--erk-steps with cvode", "sim", ["--erk-steps", "8"], r"^--erk-steps: does not apply"))
     for (flag, kind), values in baseline.items():
         for v in values:
             c.append(("--controller %s --%s %r" % (kind, flag, v), "sim", ["--controller", kind, "--%s" % flag, v],
                       r"^--%s\b" % re.escape(flag)))
         c.append(("--%s with --controller smc" % flag, "sim", ["--%s" % flag, "1"],
                   r"^--%s: does not apply to --controller smc" % re.escape(flag)))
+    return c
+
+
+# Flags that take one of a fixed set of names.
+def sim_choice_flag_cases():
+    c = []
     for flag in ["controller", "integrator", "friction", "init-ueq"]:
         c.append(("--%s bogus" % flag, "sim", ["--%s" % flag, "bogus"], r"^--%s: expected one of" % flag))
-    # Absurd sizes: refused with the estimate (samples, size, time).
+    return c
+
+
+# Absurd sizes: refused with the estimate (samples, size, time).
+def sim_absurd_size_cases():
+    c = []
     for name, args in [
         ("dt 1e-12", ["--dt", "1e-12"]),
         ("dt 1e-300", ["--dt", "1e-300"]),
@@ -155,7 +189,12 @@ def finger_sim_cases():
         c.append(("absurd size: " + name, "sim", args,
                   r"^--(dt|duration): .*(samples.*GB.* h\b|too many samples to count).*limit"))
     c.append(("dt longer than duration", "sim", ["--dt", "2"], r"^--dt: .*longer than the duration"))
-    # Reference files.
+    return c
+
+
+# Reference files.
+def sim_reference_file_cases():
+    c = []
     ref = [
         ("empty.csv", r"^{dir}/empty\.csv: .*empty"),
         ("header_only.csv", r"^{dir}/header_only\.csv:1: .*no data rows"),
@@ -182,12 +221,22 @@ def finger_sim_cases():
     for fname, pattern in ref:
         c.append(("--reference " + fname, "sim", ["--reference", "{dir}/" + fname], pattern))
     c.append(("--reference ''", "sim", ["--reference", ""], r"^(--reference|: ).*"))
-    # Output paths.
+    return c
+
+
+# Output paths.
+def sim_output_path_cases():
+    c = []
     c.append(("--out is a directory", "sim", ["--duration", "0.01", "--out", "{dir}"], r"^--out: .*directory"))
     c.append(("--out in a missing folder", "sim", ["--duration", "0.01", "--out", "{dir}/no/such/folder/x.csv"],
               r"^--out: .*(does not exist|No such file)"))
     c.append(("--out ''", "sim", ["--out", ""], r"^--out: "))
-    # Flags themselves.
+    return c
+
+
+# Flags themselves.
+def sim_flag_syntax_cases():
+    c = []
     c.append(("unknown flag", "sim", ["--bogus"], r"--bogus"))
     c.append(("unknown flag with value", "sim", ["--speed", "3"], r"--speed"))
     c.append(("positional argument", "sim", ["stray"], r"stray"))
@@ -196,7 +245,12 @@ def finger_sim_cases():
     c.append(("missing value", "sim", ["--dt"], r"--dt"))
     c.append(("flag with =value", "sim", ["--no-fault=false"], r"no-fault"))
     c.append(("no-fault with fault-mu", "sim", ["--no-fault", "--fault-mu", "1e-3"], r"^--no-fault: conflicts with --fault-mu"))
-    # Config files.
+    return c
+
+
+# Config files.
+def sim_config_file_cases():
+    c = []
     cfg = [
         ("unknown_key.toml", r"^{dir}/unknown_key\.toml:2: field 'speed': unknown key"),
         ("bad_value.toml", r"^{dir}/bad_value\.toml:3: field 'dt': expected a number"),

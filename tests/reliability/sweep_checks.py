@@ -60,25 +60,22 @@ def sweep(exe, args, out):
         return fh.read()
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--finger-sweep", required=True)
-    ap.add_argument("--finger-sim", required=True)
-    ap.add_argument("--scratch", required=True)
-    a = ap.parse_args()
-    exe = os.path.abspath(a.finger_sweep)
-    d = os.path.abspath(a.scratch)
-    shutil.rmtree(d, ignore_errors=True)
-    os.makedirs(d)
-
+# The same seed gives the same bytes whatever the thread count, and another
+# seed gives other draws. Returns the seed-7 file for the row checks.
+def check_determinism(exe, d):
     t1 = sweep(exe, DRAWN + ["--seed", "7", "--threads", "1"], os.path.join(d, "t1.csv"))
     t2 = sweep(exe, DRAWN + ["--seed", "7", "--threads", "2"], os.path.join(d, "t2.csv"))
     t3 = sweep(exe, DRAWN + ["--seed", "7", "--threads", "3"], os.path.join(d, "t3.csv"))
     check(t1 == t2 == t3, "seed 7: 1, 2 and 3 threads give byte-identical files (%d bytes)" % len(t1))
     other = sweep(exe, DRAWN + ["--seed", "8", "--threads", "2"], os.path.join(d, "s8.csv"))
     check(other != t1, "seed 8 gives another file than seed 7")
+    return t1
 
-    text = t1.decode()
+
+# The file's layout: the documented header, one row per run in run order,
+# each run finished. Returns the lines, the rows and the rows that ran to
+# the end.
+def check_layout(text):
     lines = text.split("\n")
     check(lines[0] == HEADER, "the header is the documented one")
     check(text.endswith("\n") and len(lines) == RUNS + 2, "one row per run and a final newline")
@@ -94,13 +91,20 @@ def main():
     check(all(r["max_error_deg_1"] == "nan" and r["within_bounds"] == "0" for r in rows
               if r["status"] == "diverged"), "a diverged run has no error figures and is out of bounds")
     check(len({r["run_seed"] for r in rows}) == RUNS, "every run has its own generator seed")
+    return lines, rows, finished
 
-    # --first-run: row K alone equals row K of the sweep.
+
+# --first-run: row K alone equals row K of the sweep.
+def check_first_run(exe, d, lines):
     k = 17
     single = sweep(exe, DRAWN[2:] + ["--runs", "1", "--first-run", str(k), "--seed", "7", "--threads", "1"],
                    os.path.join(d, "single.csv")).decode().split("\n")
     check(single[1] == lines[1 + k], "--first-run %d --runs 1 reproduces row %d exactly" % (k, k))
 
+
+# Every drawn value lies in the range DRAWN gives it, and each distribution
+# is actually drawn (it spreads, or it acts), so a fixed value would fail.
+def check_drawn_values(rows, finished):
     def col(name):
         return [float(r[name]) for r in rows]
 
@@ -121,6 +125,11 @@ def main():
     # Binomial(24, 0.5): 4..20 holds with probability 1 - 2e-3; the seed is
     # fixed, so this cannot flicker, but it fails if delay is never drawn.
     check(4 <= delays <= 20, "delay drawn at about its probability 0.5 (%d of %d)" % (delays, RUNS))
+    check_force_limits(rows, finished)
+
+
+# The drawn force limit bounds every tendon force, and it does clip some.
+def check_force_limits(rows, finished):
     peaks = max(float(r["peak_%s_N_%d" % (kind, j)]) for r in finished for kind in ("flexor", "extensor")
                 for j in (1, 2, 3))
     limits_hold = all(max(float(r["peak_flexor_N_%d" % j]), float(r["peak_extensor_N_%d" % j]))
@@ -129,16 +138,21 @@ def main():
     clipped = sum(1 for r in rows if int(r["clipped_samples"]) > 0)
     check(clipped > 0, "the force limits act: %d of %d runs have clipped samples" % (clipped, RUNS))
 
+
+# within_bounds is the max errors compared with the paper's bounds.
+def check_within_bounds(rows):
     bounds = (0.1, 0.8, 0.8)
     agree = all(int(r["within_bounds"]) == int(all(float(r["max_error_deg_%d" % j]) <= bounds[j - 1]
                                                      for j in (1, 2, 3))) for r in rows)
     check(agree, "within_bounds agrees with the max errors and the paper's bounds")
 
-    # The null sweep is the paper scenario: same max errors as finger_sim.
+
+# The null sweep is the paper scenario: same max errors as finger_sim.
+def check_null_sweep(exe, sim_exe, d):
     null = sweep(exe, ["--runs", "2", "--model-error", "0", "--integrator", "erk", "--threads", "2", "--quiet"],
                  os.path.join(d, "null.csv")).decode()
     nrows = list(csv.DictReader(null.splitlines()))
-    p = subprocess.run([os.path.abspath(a.finger_sim), "--integrator", "erk", "--out", os.path.join(d, "trace.csv"),
+    p = subprocess.run([sim_exe, "--integrator", "erk", "--out", os.path.join(d, "trace.csv"),
                         "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     check(p.returncode == 0, "finger_sim runs the paper scenario")
     with open(os.path.join(d, "trace.csv")) as fh:
@@ -154,6 +168,25 @@ def main():
     spec = (0.062, 0.188, 0.238)
     check(all(abs(sim_max[j] - spec[j]) < 0.01 for j in range(3)),
           "the paper scenario's max errors are spec 7's 0.062/0.188/0.238 deg to 0.01 deg")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--finger-sweep", required=True)
+    ap.add_argument("--finger-sim", required=True)
+    ap.add_argument("--scratch", required=True)
+    a = ap.parse_args()
+    exe = os.path.abspath(a.finger_sweep)
+    d = os.path.abspath(a.scratch)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+
+    t1 = check_determinism(exe, d)
+    lines, rows, finished = check_layout(t1.decode())
+    check_first_run(exe, d, lines)
+    check_drawn_values(rows, finished)
+    check_within_bounds(rows)
+    check_null_sweep(exe, os.path.abspath(a.finger_sim), d)
 
     shutil.rmtree(d, ignore_errors=True)
     print("\n%d failures" % len(failures))

@@ -85,9 +85,10 @@ void endLine() {
   used = 0;
 }
 
-}  // namespace
-
-int main() {
+// Initializes the C controller from the C interface's defaults and starts
+// all three controllers at the first recorded angles; false (with the
+// reason written) when the C interface refuses its options.
+bool initControllers() {
   fingersmc_smc_options options;
   fingersmc_smc_options_default(&options);  // spec 7, as the C++ defaults
   char error[128];
@@ -95,90 +96,134 @@ int main() {
     board_write("replay: ");
     board_write(error);
     board_write("\n");
-    return 1;
+    return false;
   }
   const ReplayInput& first = kReplayInputs[0];
   const fingersmc::JointVector<float> theta0(first.theta_rad[0], first.theta_rad[1], first.theta_rad[2]);
   alone.reset(theta0);
   with_tendons.reset(theta0);
   fingersmc_smc_f_reset(&c_controller, first.theta_rad);
-  std::uint32_t stack_cpp = 0, stack_c = 0;
+  return true;
+}
 
-  board_systick_free_running();
-  // The cost of the timing itself: two SysTick reads around an empty call.
+// The cost of the timing itself: two SysTick reads around an empty call
+// (the least of 64 tries), reported so the tool can subtract it.
+std::uint32_t measureTimerOverhead() {
   std::uint32_t overhead = 0xFFFFFFu;
-  {
-    fingersmc::JointState<float> x;
-    fingersmc::ReferenceSample<float> r;
-    fingersmc::JointVector<float> u;
-    for (int i = 0; i < 64; ++i) {
-      const std::uint32_t t0 = board_systick_now();
-      emptyCall(x, r, u);
-      const std::uint32_t t1 = board_systick_now();
-      const std::uint32_t d = board_systick_elapsed(t0, t1);
-      if (d < overhead) overhead = d;
-    }
-  }
-
-  for (int k = 0; k < kReplaySampleCount; ++k) {
-    const ReplayInput& in = kReplayInputs[k];
-    fingersmc::JointState<float> x;
-    fingersmc::ReferenceSample<float> r;
-    fingersmc_state_f xc;
-    fingersmc_reference_f rc;
-    for (int i = 0; i < 3; ++i) {
-      x.theta(i) = xc.theta_rad[i] = in.theta_rad[i];
-      x.omega(i) = xc.omega_rad_s[i] = in.omega_rad_s[i];
-      r.theta(i) = rc.theta_rad[i] = in.ref_theta_rad[i];
-      r.omega(i) = rc.omega_rad_s[i] = in.ref_omega_rad_s[i];
-      r.alpha(i) = rc.alpha_rad_s2[i] = in.ref_alpha_rad_s2[i];
-    }
-    fingersmc::JointVector<float> u_alone, u;
-    fingersmc::TendonForces<float> f;
-    float u_c[3];
-    fingersmc_tendon_forces_f f_c;
-
-    // Each pair of SysTick reads encloses one call; painting and scanning
-    // the stack happen outside them (no interrupt is enabled).
-    board_stack_paint(kStackPaintBytes);
-    const std::uint32_t c0 = board_systick_now();
-    const fingersmc_status status_c = fingersmc_smc_f_step_tendons(&c_controller, &xc, &rc, u_c, &f_c);
-    const std::uint32_t c1 = board_systick_now();
-    const std::uint32_t used_c = board_stack_used(kStackPaintBytes);
-    board_stack_paint(kStackPaintBytes);
+  fingersmc::JointState<float> x;
+  fingersmc::ReferenceSample<float> r;
+  fingersmc::JointVector<float> u;
+  for (int i = 0; i < 64; ++i) {
     const std::uint32_t t0 = board_systick_now();
-    stepAlone(x, r, u_alone);
+    emptyCall(x, r, u);
     const std::uint32_t t1 = board_systick_now();
-    stepTendons(x, r, u, f);
-    const std::uint32_t t2 = board_systick_now();
-    const std::uint32_t used_cpp = board_stack_used(kStackPaintBytes);
-    if (used_c > stack_c) stack_c = used_c;
-    if (used_cpp > stack_cpp) stack_cpp = used_cpp;
-
-    line[used++] = 'S';
-    line[used++] = ' ';
-    putDec(static_cast<std::uint32_t>(k));
-    for (int i = 0; i < 3; ++i) putFloat(u_alone(i));
-    for (int i = 0; i < 3; ++i) putFloat(u(i));
-    for (int i = 0; i < 3; ++i) putFloat(f.flexor(i));
-    for (int i = 0; i < 3; ++i) putFloat(f.extensor(i));
-    for (int i = 0; i < 3; ++i) putFloat(u_c[i]);
-    for (int i = 0; i < 3; ++i) putFloat(f_c.flexor_N[i]);
-    for (int i = 0; i < 3; ++i) putFloat(f_c.extensor_N[i]);
-    const bool ok = with_tendons.status() == fingersmc::Status::ok &&
-                    with_tendons.allocationStatus() == fingersmc::Status::ok && status_c == FINGERSMC_OK;
-    putHex(ok ? 0u : 1u);
-    putHex(with_tendons.fault() || alone.fault() ? 1u : 0u);
-    putHex(board_systick_elapsed(t0, t1));
-    putHex(board_systick_elapsed(t1, t2));
-    putHex(board_systick_elapsed(c0, c1));
-    for (int i = 0; i < 4; ++i) putHex(0u);
-    endLine();
+    const std::uint32_t d = board_systick_elapsed(t0, t1);
+    if (d < overhead) overhead = d;
   }
+  return overhead;
+}
+
+// One recorded sample in both the C++ and the C interface's types, so that
+// the three controllers see the same inputs.
+struct StepInputs {
+  fingersmc::JointState<float> x;
+  fingersmc::ReferenceSample<float> r;
+  fingersmc_state_f xc;
+  fingersmc_reference_f rc;
+};
+
+StepInputs loadSample(const ReplayInput& in) {
+  StepInputs s;
+  for (int i = 0; i < 3; ++i) {
+    s.x.theta(i) = s.xc.theta_rad[i] = in.theta_rad[i];
+    s.x.omega(i) = s.xc.omega_rad_s[i] = in.omega_rad_s[i];
+    s.r.theta(i) = s.rc.theta_rad[i] = in.ref_theta_rad[i];
+    s.r.omega(i) = s.rc.omega_rad_s[i] = in.ref_omega_rad_s[i];
+    s.r.alpha(i) = s.rc.alpha_rad_s2[i] = in.ref_alpha_rad_s2[i];
+  }
+  return s;
+}
+
+// What one sample's three calls give: the outputs, the SysTick reads
+// around each call and the stack each used.
+struct StepResults {
+  fingersmc::JointVector<float> u_alone, u;
+  fingersmc::TendonForces<float> f;
+  float u_c[3];
+  fingersmc_tendon_forces_f f_c;
+  fingersmc_status status_c;
+  std::uint32_t c0, c1, t0, t1, t2;
+  std::uint32_t used_c, used_cpp;
+};
+
+// Runs the three controllers on one sample. Each pair of SysTick reads
+// encloses one call; painting and scanning the stack happen outside them
+// (no interrupt is enabled). Painting and scanning are in this one
+// function, as board_stack_used() requires.
+void runStep(const StepInputs& s, StepResults& o) {
+  board_stack_paint(kStackPaintBytes);
+  o.c0 = board_systick_now();
+  o.status_c = fingersmc_smc_f_step_tendons(&c_controller, &s.xc, &s.rc, o.u_c, &o.f_c);
+  o.c1 = board_systick_now();
+  o.used_c = board_stack_used(kStackPaintBytes);
+  board_stack_paint(kStackPaintBytes);
+  o.t0 = board_systick_now();
+  stepAlone(s.x, s.r, o.u_alone);
+  o.t1 = board_systick_now();
+  stepTendons(s.x, s.r, o.u, o.f);
+  o.t2 = board_systick_now();
+  o.used_cpp = board_stack_used(kStackPaintBytes);
+}
+
+// The S line of sample k (layout in the header comment).
+void writeSampleLine(int k, const StepResults& o) {
+  line[used++] = 'S';
+  line[used++] = ' ';
+  putDec(static_cast<std::uint32_t>(k));
+  for (int i = 0; i < 3; ++i) putFloat(o.u_alone(i));
+  for (int i = 0; i < 3; ++i) putFloat(o.u(i));
+  for (int i = 0; i < 3; ++i) putFloat(o.f.flexor(i));
+  for (int i = 0; i < 3; ++i) putFloat(o.f.extensor(i));
+  for (int i = 0; i < 3; ++i) putFloat(o.u_c[i]);
+  for (int i = 0; i < 3; ++i) putFloat(o.f_c.flexor_N[i]);
+  for (int i = 0; i < 3; ++i) putFloat(o.f_c.extensor_N[i]);
+  const bool ok = with_tendons.status() == fingersmc::Status::ok &&
+                  with_tendons.allocationStatus() == fingersmc::Status::ok && o.status_c == FINGERSMC_OK;
+  putHex(ok ? 0u : 1u);
+  putHex(with_tendons.fault() || alone.fault() ? 1u : 0u);
+  putHex(board_systick_elapsed(o.t0, o.t1));
+  putHex(board_systick_elapsed(o.t1, o.t2));
+  putHex(board_systick_elapsed(o.c0, o.c1));
+  for (int i = 0; i < 4; ++i) putHex(0u);
+  endLine();
+}
+
+// The E line: the timer overhead and the two stack high-water marks.
+void writeEndLine(std::uint32_t overhead, std::uint32_t stack_cpp, std::uint32_t stack_c) {
   line[used++] = 'E';
   putHex(overhead);
   putHex(stack_cpp);
   putHex(stack_c);
   endLine();
+}
+
+}  // namespace
+
+int main() {
+  if (!initControllers()) return 1;
+  std::uint32_t stack_cpp = 0, stack_c = 0;
+
+  board_systick_free_running();
+  const std::uint32_t overhead = measureTimerOverhead();
+
+  for (int k = 0; k < kReplaySampleCount; ++k) {
+    const StepInputs s = loadSample(kReplayInputs[k]);
+    StepResults o;
+    runStep(s, o);
+    if (o.used_c > stack_c) stack_c = o.used_c;
+    if (o.used_cpp > stack_cpp) stack_cpp = o.used_cpp;
+    writeSampleLine(k, o);
+  }
+  writeEndLine(overhead, stack_cpp, stack_c);
   return 0;
 }
