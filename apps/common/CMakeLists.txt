@@ -21,3 +21,5 @@ target_compile_definitions(fingersmc_cli PRIVATE
   # Default reference when run from the build tree; an installed program
   # finds <prefix>/share/fingersmc/ first (shipped_data.cpp).
   FINGERSMC_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# Linked into the Python extension module as well.
+set_target_properties(fingersmc_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,11 +4,9 @@
 // exit 0 on success, 2 for bad input (one line naming the flag, file, line
 // or field), 1 when the simulation or the writing fails.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <iostream>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -21,7 +19,7 @@
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/scenario.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
-#include "library_refusal.hpp"
+#include "scenario_setup.hpp"
 #include "summary.hpp"
 #include "trace_writer.hpp"
 
@@ -31,57 +29,6 @@ namespace sim = fingersmc::sim;
 using finger_sim::CliOptions;
 using finger_sim::UsageError;
 
-sim::ScenarioOptions scenarioOf(const CliOptions& c,
-                                const fingersmc::PolynomialReference<double>& reference) {
-  sim::ScenarioOptions o = sim::defaultScenario(reference);
-  o.duration_s = c.duration_s;
-  o.dt_s = c.dt_s;
-  o.max_samples = finger_sim::kMaxSamples;
-  o.controller = c.controller;  // its gains set by the generated gain options
-  o.model_scale = c.model_scale;
-  // The controller's model copies the plant's (spec 7), gravity included.
-  o.plant.params.gravity_mps2 = c.gravity_mps2;
-  o.plant.integrator = c.integrator;
-  if (c.rtol) o.plant.rtol = *c.rtol;
-  if (c.atol) o.plant.atol = *c.atol;
-  o.plant.erk_fixed_steps_per_sample = c.erk_fixed_steps;
-  o.plant.fault.enabled = c.fault_enabled;
-  o.plant.fault.mu_Nm = c.fault_mu_Nm;
-  o.plant.fault.time_s = c.fault_time_s;
-  o.plant.fault.model = c.friction;
-  return o;
-}
-
-/// The first issue of a failed validation as one line naming its flag.
-[[noreturn]] void reportInvalid(const fingersmc::ValidationReport& report) {
-  if (std::string(report[0].field) == "controller") {
-    // The value is the enum's number, of no use to the user.
-    throw UsageError(std::string("--controller: ") + report[0].problem);
-  }
-  throw UsageError(fingersmc::cli::refusalLine(finger_sim::simOptionInfos(), report));
-}
-
-finger_sim::TraceRow traceRowOf(const sim::TraceRow& r) {
-  finger_sim::TraceRow out{};
-  std::size_t k = 0;
-  out[k++] = r.t_s;
-  auto put3 = [&](const fingersmc::JointVector<double>& v) {
-    for (int i = 0; i < 3; ++i) out[k++] = v(i);
-  };
-  put3(r.theta_ref);
-  put3(r.theta);
-  put3(r.omega);
-  put3(r.sigma);
-  put3(r.u);
-  put3(r.u_eq_hat);
-  put3(r.forces.flexor);
-  put3(r.forces.extensor);
-  out[k++] = r.tip_m(0);
-  out[k++] = r.tip_m(1);
-  out[k++] = r.tau_fault_2_Nm;
-  return out;
-}
-
 int run(int argc, char** argv) {
   CliOptions cli;
   if (finger_sim::parseCommandLine(argc, argv, cli) == finger_sim::ParseOutcome::exit_success) return 0;
@@ -89,20 +36,17 @@ int run(int argc, char** argv) {
   const fingersmc::io::ReferenceData data = fingersmc::io::readReferenceCsv(cli.reference_path);
   const fingersmc::io::ReferenceFit fit = fingersmc::io::fitReference(data, cli.fit_order);
 
-  const sim::ScenarioOptions options = scenarioOf(cli, fit.polynomial);
-  // A controller the build lacks is refused by validate() as "controller".
-  const fingersmc::ValidationReport report = sim::ScenarioOptions::validate(options);
-  if (!report.ok()) reportInvalid(report);
+  const sim::ScenarioOptions options = finger_sim::scenarioOf(cli, fit.polynomial);
+  finger_sim::checkScenario(options);
 
   // Opened before the run: a bad --out fails at once, not after the run.
   finger_sim::TraceWriter writer(cli.out_path, "--out");
-  const double fault_from_s =
-      cli.fault_enabled && cli.fault_mu_Nm > 0.0 ? cli.fault_time_s : std::numeric_limits<double>::infinity();
+  const double fault_from_s = finger_sim::faultFromSeconds(cli);
   sim::TrackingAccumulator tracking(fault_from_s);
 
   const auto start = std::chrono::steady_clock::now();
   const sim::ScenarioResult result = sim::runScenario(options, [&](const sim::TraceRow& row) {
-    writer.write(traceRowOf(row));
+    writer.write(finger_sim::traceRowOf(row));
     tracking.add(row);
   });
   writer.commit();
