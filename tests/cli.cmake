@@ -33,7 +33,7 @@ set(_cli_sweep_arg "")
 if(TARGET finger_sweep)
   set(_cli_sweep_arg --sweep $<TARGET_FILE:finger_sweep>)
 endif()
-foreach(group IN ITEMS defaults help effects gains config errors)
+foreach(group IN ITEMS defaults help effects gains config errors divergence)
   add_test(NAME cli_${group}
     COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_${group}.py
             --exe $<TARGET_FILE:finger_sim> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_work

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace fingersmc::cli {
 
@@ -43,6 +44,10 @@ void refuseFaultConflict(const RawValues& level) {
                                   other + " (give one of them)");
     }
   }
+}
+
+std::string maxAngleText(double max_abs_angle_rad) {
+  return std::isinf(max_abs_angle_rad) ? std::string("none") : compactNumber(max_abs_angle_rad);
 }
 
 Domain rtolDomain() {

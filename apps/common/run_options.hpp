@@ -5,6 +5,7 @@
 // which derives from RunSettings; each program adds them in its order.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -31,7 +32,8 @@ struct RunSettings {
   std::optional<double> atol;  ///< empty: sim::PlantOptions' default
   int erk_fixed_steps = sim::PlantOptions{}.erk_fixed_steps_per_sample;  ///< 0: adaptive
   bool fault_enabled = true;                                             ///< false with --no-fault
-  bool quiet = false;                                                    ///< no summary
+  sim::DivergenceOptions divergence{};  ///< when a run counts as diverged and stops
+  bool quiet = false;                   ///< no summary
 };
 
 // The names of the plant's enums on the command line, from plant.hpp's
@@ -48,6 +50,9 @@ inline const char* frictionName(sim::FrictionModel f) { return choiceName(fricti
 /// Refuses --no-fault given with --fault-mu or --fault-time at the same
 /// level (both on the command line, or both in one file).
 void refuseFaultConflict(const RawValues& level);
+
+/// "6.283185307179586" or "none" (infinity).
+std::string maxAngleText(double max_abs_angle_rad);
 
 /// The relative tolerance's domain: the simulator's (PlantOptions::validate).
 Domain rtolDomain();
@@ -88,6 +93,46 @@ Option<T> dtOption() {
       .detail(", at most the duration")
       .note("1 kHz, spec 7")
       .fields({"dt_s", "smc.dt_s", "smc_model.dt_s", "ctc.dt_s", "pid.dt_s"});
+}
+
+/// --max-angle: the largest |theta| a run may reach before it counts as
+/// diverged; "none" for no limit.
+template <class T>
+Option<T> maxAngleOption() {
+  Option<T> o;
+  o.info.key = "max-angle";
+  o.info.metavar = "RAD|none";
+  o.info.domain = "RAD > 0, or none";
+  o.apply = [](const RawValue& r, T& t) {
+    t.divergence.max_abs_angle_rad = trimmed(r.text) == "none" ? std::numeric_limits<double>::infinity()
+                                                               : parseNumber(r, Domain::positive());
+  };
+  o.show_default = [](const T& t) { return maxAngleText(t.divergence.max_abs_angle_rad); };
+  o.show_example = [](const T& t) { return "\"" + maxAngleText(t.divergence.max_abs_angle_rad) + "\""; };
+  return std::move(o)
+      .summary(
+          "A run whose joint angle leaves [-RAD, RAD] has diverged: it stops with one line naming the "
+          "sample, "
+          "joint and angle")
+      .unit("rad")
+      .note("2 pi: a finger joint never turns a whole revolution")
+      .fields({"divergence.max_abs_angle_rad"});
+}
+
+/// The largest --max-faults accepted: far beyond any run's length in samples.
+inline constexpr long kMaxFaultLimit = 1'000'000'000L;
+
+/// --max-faults: consecutive rejected measurements before a run counts as
+/// diverged; 0 for no limit.
+template <class T>
+Option<T> maxFaultsOption() {
+  return wholeOption<T>(
+             "max-faults", "N", [](auto& t) -> auto& { return t.divergence.max_consecutive_faults; }, 0L,
+             kMaxFaultLimit)
+      .summary(
+          "A run whose controller rejects N measurements in a row (holding its last output) has diverged; "
+          "0: no limit")
+      .fields({"divergence.max_consecutive_faults"});
 }
 
 template <class T>

@@ -36,6 +36,7 @@ struct CliOptions : fingersmc::cli::RunSettings {
   fingersmc::Vector2<double> gravity_mps2 = fingersmc::Params<double>{}.gravity_mps2;
   int fit_order = fingersmc::io::kDefaultFitOrder;  ///< paper section 4
   std::string config_path;                          ///< the --config file, if any
+  bool keep_partial = false;                        ///< a failed run keeps its trace up to the failure
 };
 
 /// The largest number of sample intervals N accepted (the runner's

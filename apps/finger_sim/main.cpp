@@ -29,6 +29,19 @@ namespace sim = fingersmc::sim;
 using finger_sim::CliOptions;
 using finger_sim::UsageError;
 
+/// Runs `simulate`; when it fails and --keep-partial is given, the rows
+/// written so far are committed before the failure is reported.
+template <class Simulate>
+sim::ScenarioResult runKeepingPartial(const CliOptions& cli, finger_sim::TraceWriter& writer,
+                                      Simulate&& simulate) {
+  try {
+    return simulate();
+  } catch (const sim::SimulationError&) {
+    if (cli.keep_partial) writer.commit();
+    throw;
+  }
+}
+
 int run(int argc, char** argv) {
   CliOptions cli;
   if (finger_sim::parseCommandLine(argc, argv, cli) == finger_sim::ParseOutcome::exit_success) return 0;
@@ -45,9 +58,11 @@ int run(int argc, char** argv) {
   sim::TrackingAccumulator tracking(fault_from_s);
 
   const auto start = std::chrono::steady_clock::now();
-  const sim::ScenarioResult result = sim::runScenario(options, [&](const sim::TraceRow& row) {
-    writer.write(finger_sim::traceRowOf(row));
-    tracking.add(row);
+  const sim::ScenarioResult result = runKeepingPartial(cli, writer, [&] {
+    return sim::runScenario(options, [&](const sim::TraceRow& row) {
+      writer.write(finger_sim::traceRowOf(row));
+      tracking.add(row);
+    });
   });
   writer.commit();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

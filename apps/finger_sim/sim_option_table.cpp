@@ -22,6 +22,8 @@ void addRunRows(cli::OptionTable<CliOptions>& t) {
             .summary("Order of the least-squares polynomial fitted to each joint")
             .note("paper section 4")
             .fields({"reference.order"}));
+  t.add(cli::maxAngleOption<CliOptions>());
+  t.add(cli::maxFaultsOption<CliOptions>());
 }
 
 void addControllerRows(cli::OptionTable<CliOptions>& t) {
@@ -93,6 +95,11 @@ cli::OptionTable<CliOptions> makeTable() {
   addPlantRows(t);
   addFaultRows(t);
   t.add(cli::outOption<CliOptions>("Trace CSV to write, one row per control sample"));
+  t.add(
+      cli::switchOption<CliOptions>("keep-partial", member(&CliOptions::keep_partial))
+          .group(Group::output)
+          .summary("When the run fails (diverged, integrator failure), keep the trace up to the last sample "
+                   "for diagnosis instead of writing none"));
   t.add(cli::quietOption<CliOptions>());
   return t;
 }

@@ -106,6 +106,10 @@ void addRunRows(cli::OptionTable<SweepOptions>& t) {
             .summary("Worker threads")
             .detail("; the file does not depend on it")
             .defaultText("the number of hardware threads"));
+  t.add(cli::maxAngleOption<SweepOptions>().summary(
+      "A run whose joint angle leaves [-RAD, RAD] has diverged: it stops, its row says diverged"));
+  t.add(cli::maxFaultsOption<SweepOptions>().summary(
+      "A run whose controller rejects N measurements in a row has diverged (its row says so); 0: no limit"));
 }
 
 void addModelRows(cli::OptionTable<SweepOptions>& t) {

@@ -26,6 +26,7 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   o.duration_s = options.duration_s;
   o.dt_s = options.dt_s;
   o.max_samples = kMaxSamplesPerRun;
+  o.divergence = options.divergence;
   o.controller = options.controller;
   o.plant.integrator = options.integrator;
   if (options.rtol) o.plant.rtol = *options.rtol;

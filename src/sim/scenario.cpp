@@ -6,6 +6,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -190,6 +191,14 @@ std::string shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
+/// A sample time for a message: 9 significant digits, so that k * dt reads
+/// "0.47", not its last-bit rounding "0.47000000000000003".
+std::string timeText(double t_s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", t_s);
+  return buf;
+}
+
 /// Throws DivergenceError when the row just delivered leaves the bounds.
 void checkDivergence(const DivergenceOptions& d, long k, const TraceRow& row, long consecutive_faults) {
   static const char* const kJointNames[kJoints] = {"MCP", "PIP", "DIP"};
@@ -198,7 +207,7 @@ void checkDivergence(const DivergenceOptions& d, long k, const TraceRow& row, lo
     const double th = row.theta(i);
     if (std::abs(th) > d.max_abs_angle_rad || std::isnan(th)) {
       throw DivergenceError(DivergenceKind::angle, k, row.t_s, i, th, state,
-                            "diverged at sample " + std::to_string(k) + " (t = " + shortest(row.t_s) +
+                            "diverged at sample " + std::to_string(k) + " (t = " + timeText(row.t_s) +
                                 " s): " + kJointNames[i] + " angle " + shortest(th) + " rad (" +
                                 shortest(th * kRadToDeg) + " deg) is beyond the limit of " +
                                 shortest(d.max_abs_angle_rad) + " rad");
@@ -207,7 +216,7 @@ void checkDivergence(const DivergenceOptions& d, long k, const TraceRow& row, lo
   if (d.max_consecutive_faults > 0 && consecutive_faults >= d.max_consecutive_faults) {
     throw DivergenceError(DivergenceKind::faulting, k, row.t_s, -1, static_cast<double>(consecutive_faults),
                           state,
-                          "diverged at sample " + std::to_string(k) + " (t = " + shortest(row.t_s) +
+                          "diverged at sample " + std::to_string(k) + " (t = " + timeText(row.t_s) +
                               " s): the controller rejected " + std::to_string(consecutive_faults) +
                               " measurements in a row (the limit)");
   }
