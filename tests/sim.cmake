@@ -10,8 +10,8 @@ if(TARGET fingersmc::sim)
     LIBS fingersmc::sim fingersmc::io
     DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LABELS sim)
-  fingersmc_add_test(test_plant_rk
-    SOURCES test_plant_rk.cpp
+  fingersmc_add_test(test_plant_erk_fixed
+    SOURCES test_plant_erk_fixed.cpp
     LIBS fingersmc::sim fingersmc::io
     DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LABELS sim)

@@ -42,19 +42,14 @@ double threadCpuSeconds() {
 }
 
 /// rtol for the adaptive runs; fixed_steps > 0 selects ERK with that many
-/// fixed steps per sample (PlantOptions::erk_fixed_steps_per_sample), or
-/// the steps of rk_fixed (PlantOptions::rk_steps_per_sample).
+/// fixed steps per sample (PlantOptions::erk_fixed_steps_per_sample).
 sim::ScenarioOptions scenario(Integrator integrator, double rtol, double dt_s, int fixed_steps = 0) {
   static const PolynomialReference<double> ref =
       io::fitReference(io::readReferenceCsv(FINGERSMC_DEFAULT_REFERENCE_CSV)).polynomial;
   sim::ScenarioOptions o = sim::defaultScenario(ref);
   o.plant.integrator = integrator;
   o.plant.rtol = rtol;
-  if (integrator == Integrator::rk_fixed) {
-    o.plant.rk_steps_per_sample = fixed_steps;
-  } else {
-    o.plant.erk_fixed_steps_per_sample = fixed_steps;
-  }
+  o.plant.erk_fixed_steps_per_sample = fixed_steps;
   o.dt_s = dt_s;
   return o;
 }
@@ -134,19 +129,12 @@ void registerAll() {
           ->UseRealTime();
     }
   }
-  // ERK with N fixed steps per sample (no error control), at 1 kHz.
-  for (int n : {4, 6, 7, 8, 10}) {
+  // ERK with N fixed steps per sample (no error control; fingersmc's own
+  // Dormand-Prince loop), at 1 kHz.
+  for (int n : {4, 6, 7, 8, 10, 16}) {
     char name[96];
     std::snprintf(name, sizeof name, "BM_closedLoop/erk-fixed/steps:%d/rate_Hz:1000", n);
     benchmark::RegisterBenchmark(name, BM_closedLoop, Integrator::erk, 1e-8, 1e-3, n)
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
-  }
-  // fingersmc's own fixed-step Dormand-Prince loop (Integrator::rk_fixed), at 1 kHz.
-  for (int n : {4, 6, 7, 8, 10, 16}) {
-    char name[96];
-    std::snprintf(name, sizeof name, "BM_closedLoop/rk-fixed/steps:%d/rate_Hz:1000", n);
-    benchmark::RegisterBenchmark(name, BM_closedLoop, Integrator::rk_fixed, 1e-8, 1e-3, n)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "run_options.hpp"
 
-#include <algorithm>
 #include <array>
 
 namespace fingersmc::cli {
@@ -18,13 +17,7 @@ ChoiceTable<Enum> tableOf(const std::array<sim::NamedValue<Enum>, N>& names) {
 }  // namespace
 
 const ChoiceTable<sim::Integrator>& integratorChoices() {
-  static const ChoiceTable<sim::Integrator> table = [] {
-    ChoiceTable<sim::Integrator> t = tableOf(sim::kIntegratorNames);
-    t.erase(std::remove_if(t.begin(), t.end(),
-                           [](const auto& c) { return c.second == sim::Integrator::rk_fixed; }),
-            t.end());
-    return t;
-  }();
+  static const ChoiceTable<sim::Integrator> table = tableOf(sim::kIntegratorNames);
   return table;
 }
 

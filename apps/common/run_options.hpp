@@ -35,9 +35,7 @@ struct RunSettings {
 };
 
 // The names of the plant's enums on the command line, from plant.hpp's
-// name tables (kIntegratorNames, kFrictionModelNames). The integrators are
-// those the programs offer: rk_fixed is left out until they have an option
-// for its steps (PlantOptions::rk_steps_per_sample) and the sweep passes it.
+// name tables (kIntegratorNames, kFrictionModelNames).
 const ChoiceTable<sim::Integrator>& integratorChoices();
 const ChoiceTable<sim::FrictionModel>& frictionChoices();
 
@@ -131,8 +129,9 @@ Option<T> erkStepsOption() {
       .group(Group::plant)
       .integrators({"erk"})
       .summary(
-          "N fixed, equal steps per sample instead of adaptive ones (no error control: rtol and atol "
-          "are not used; docs/performance.md compares cost and accuracy)")
+          "N fixed, equal Dormand-Prince steps per sample, stepped by fingersmc's own loop, instead of "
+          "ARKODE's adaptive ones (no error control: rtol and atol are not used; docs/performance.md "
+          "compares cost and accuracy)")
       .detail("; 0: adaptive")
       .fields({"plant.erk_fixed_steps_per_sample"});
 }

@@ -16,7 +16,6 @@ add_library(fingersmc_sim STATIC
   cvode_stepper.cpp
   erk_stepper.cpp
   erk_fixed_stepper.cpp
-  rk_fixed_stepper.cpp
   scenario.cpp
   measurement.cpp
   simulation_error.cpp)

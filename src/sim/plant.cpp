@@ -85,14 +85,6 @@ ValidationReport PlantOptions::validate(const PlantOptions& o) {
   if (o.erk_fixed_steps_per_sample > 0 && o.integrator != Integrator::erk)
     r.add("erk_fixed_steps_per_sample", -1, "applies to the erk integrator only",
           static_cast<double>(o.erk_fixed_steps_per_sample));
-  if (o.rk_steps_per_sample < 1 || o.rk_steps_per_sample > kMaxErkFixedStepsPerSample)
-    r.add("rk_steps_per_sample", -1, "must be between 1 and 100000",
-          static_cast<double>(o.rk_steps_per_sample));
-  // Only where it is used: the default of 8 must not make a small
-  // max_steps_per_sample of another integrator invalid.
-  if (o.integrator == Integrator::rk_fixed && o.rk_steps_per_sample > o.max_steps_per_sample)
-    r.add("rk_steps_per_sample", -1, "must not exceed max_steps_per_sample",
-          static_cast<double>(o.rk_steps_per_sample));
   if (!std::isfinite(o.fault.mu_Nm) || o.fault.mu_Nm < 0.0)
     r.add("fault.mu_Nm", -1, "must be finite and not negative", o.fault.mu_Nm);
   if (!std::isfinite(o.fault.time_s)) r.add("fault.time_s", -1, "must be finite", o.fault.time_s);

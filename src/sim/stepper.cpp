@@ -20,8 +20,6 @@ std::unique_ptr<Stepper> makeStepper(const PlantOptions& o, const PlantDynamics&
     case Integrator::erk:
       if (o.erk_fixed_steps_per_sample > 0) return makeFixedErkStepper(o, dynamics);
       return makeAdaptiveErkStepper(o, dynamics);
-    case Integrator::rk_fixed:
-      return makeRkFixedStepper(o, dynamics);
   }
   throw std::invalid_argument("fingersmc::sim::Plant: unknown integrator " +
                               std::to_string(static_cast<int>(o.integrator)));

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The simulated finger (host only): paper eq. (1) integrated between
 // control samples by SUNDIALS CVODE or ARKODE, or by a fixed-step
-// Runge-Kutta loop of fingersmc's own, with the PIP Coulomb friction
+// Dormand-Prince loop of fingersmc's own, with the PIP Coulomb friction
 // fault of paper eq. (17) and real stick-slip (spec 3). SUNDIALS stays
 // behind a pimpl: no SUNDIALS type appears in this header.
 #pragma once
@@ -50,17 +50,16 @@ constexpr std::optional<Enum> valueIn(const std::array<NamedValue<Enum>, N>& tab
 /// Which integrator advances the plant between samples.
 enum class Integrator : std::uint8_t {
   cvode,  ///< CVODE (variable order, variable step): the reference path (default)
-  erk,    ///< ARKODE ERKStep with the Dormand-Prince 5(4) table: the fast path for sweeps
-  /// The same Dormand-Prince table stepped by fingersmc itself on a
-  /// fixed-size state, PlantOptions::rk_steps_per_sample equal steps per
-  /// sample (no error control), events located on the discrete solution.
-  rk_fixed,
+  /// The Dormand-Prince 5(4) explicit Runge-Kutta method: adaptive steps
+  /// by ARKODE ERKStep (PlantOptions::erk_fixed_steps_per_sample = 0), or
+  /// N fixed steps per sample stepped by fingersmc itself on a fixed-size
+  /// state (N > 0: the fast path for sweeps).
+  erk,
 };
 
-inline constexpr std::array<NamedValue<Integrator>, 3> kIntegratorNames{{
+inline constexpr std::array<NamedValue<Integrator>, 2> kIntegratorNames{{
     {Integrator::cvode, "cvode"},
     {Integrator::erk, "erk"},
-    {Integrator::rk_fixed, "rk"},
 }};
 
 /// CVODE's linear multistep method and nonlinear solver.
@@ -108,8 +107,7 @@ struct FaultOptions {
   double tanh_rate_scale_rad_s = 0.01;
 };
 
-/// The largest PlantOptions::erk_fixed_steps_per_sample (and
-/// rk_steps_per_sample) accepted.
+/// The largest PlantOptions::erk_fixed_steps_per_sample accepted.
 inline constexpr int kMaxErkFixedStepsPerSample = 100000;
 
 /// Options of the plant simulator.
@@ -136,7 +134,7 @@ struct PlantOptions {
   /// Default 5000, far above what a sample of the paper scenario needs, so
   /// that only a runaway integration hits it.
   long max_steps_per_sample = 5000;
-  /// ERK: start each sample with the previous sample's last step size as
+  /// Adaptive ERK: start each sample with the previous sample's last step size as
   /// the initial step (instead of ARKODE's estimate). Default true: it
   /// saves steps per sample (docs/performance.md, "Integrator settings: why
   /// the defaults").
@@ -145,20 +143,17 @@ struct PlantOptions {
   /// interval instead of adaptive ones (a segment cut short by a stick/slip
   /// event or the fault's onset gets ceil(N * length / dt) equal steps, so
   /// every step ends exactly on the sample). 0 (default): adaptive, with
-  /// rtol and atol. There is no error control with N > 0: choose N by
-  /// comparing with an adaptive run. The fast viscous mode (about -3600
-  /// 1/s) bounds the useful N from below: too few steps per sample leave
-  /// the explicit method's stability region (accuracy and cost against N:
-  /// docs/performance.md, "Integrator settings: why the defaults").
-  /// Root finding still locates the stick/slip events. At most
-  /// kMaxErkFixedStepsPerSample.
+  /// rtol and atol (ARKODE ERKStep). With N > 0 fingersmc steps SUNDIALS'
+  /// Dormand-Prince table itself on a fixed-size state, without ARKODE's
+  /// per-step and per-restart overhead, and locates the stick/slip events
+  /// on the discrete solution by a bracketed root solve. There is no error
+  /// control with N > 0: choose N by comparing with an adaptive run. The
+  /// fast viscous mode (about -3600 1/s) bounds the useful N from below:
+  /// too few steps per sample leave the explicit method's stability region
+  /// (accuracy and cost against N: docs/performance.md, "Integrator
+  /// settings: why the defaults"). At most kMaxErkFixedStepsPerSample and
+  /// at most max_steps_per_sample.
   int erk_fixed_steps_per_sample = 0;
-  /// rk_fixed only: equal Dormand-Prince steps per sample interval, 1 to
-  /// kMaxErkFixedStepsPerSample (a segment cut short by an event or the
-  /// fault's onset gets ceil(N * length / dt) of them). No error control:
-  /// as for erk_fixed_steps_per_sample, choose N by comparing with a tight
-  /// adaptive run. Default 8.
-  int rk_steps_per_sample = 8;
   /// CVODE: the same hint. Default false: CVODE restarts at order 1, and a
   /// step sized for the end of the previous sample's higher order is too
   /// long for order 1, so the hint costs nonlinear failures and right-hand

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The fixed-step Dormand-Prince stepper of fingersmc (Integrator::rk_fixed)
+// The fixed-step Dormand-Prince loop of fingersmc (Integrator::erk with
+// PlantOptions::erk_fixed_steps_per_sample = N > 0)
 // against CVODE on the paper scenario: with the fault, without it, with a
 // model mismatch and with tendon force limits. The closed-loop angles are
 // compared row by row with CVODE at rtol 1e-12; the stick/slip event times
@@ -8,6 +9,7 @@
 // CVODE at its tightest, rtol 1e-14: the stops of the sliding PIP are
 // ill-conditioned (th2'' is small where th2' reaches zero), and CVODE at
 // rtol 1e-12 is itself about 1e-10 s away from it there.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -34,9 +36,9 @@ ScenarioOptions tight(ScenarioOptions o, double rtol = 1e-12) {
   return o;
 }
 
-ScenarioOptions rk(ScenarioOptions o, int steps) {
-  o.plant.integrator = Integrator::rk_fixed;
-  o.plant.rk_steps_per_sample = steps;
+ScenarioOptions fixedErk(ScenarioOptions o, int steps) {
+  o.plant.integrator = Integrator::erk;
+  o.plant.erk_fixed_steps_per_sample = steps;
   return o;
 }
 
@@ -107,12 +109,13 @@ constexpr int kSteps = 16;
 }  // namespace
 
 TEST_CASE(
-    "rk_fixed matches CVODE: angles within 1e-9 rad of rtol 1e-12, events within 3e-11 s of rtol 1e-14") {
+    "fixed-step ERK matches CVODE: angles within 1e-9 rad of rtol 1e-12, events within 3e-11 s of rtol "
+    "1e-14") {
   for (const auto& [name, o] : scenarios()) {
     INFO(name);
     const ScenarioOptions ref_o = tight(o);
     const ScenarioResult ref = runScenario(ref_o);
-    const ScenarioResult r = runScenario(rk(o, kSteps));
+    const ScenarioResult r = runScenario(fixedErk(o, kSteps));
     CHECK(maxAngleDifference(ref, r) < 1e-9);
     // Every sample takes N steps; the segments cut by t_fault and by the
     // events add one each.
@@ -124,17 +127,17 @@ TEST_CASE(
     if (name == "tendon force limits") CHECK(r.clipped_samples > 0);
 
     const auto inputs = plantInputs(ref_o, ref);
-    long ref_roots = 0, rk_roots = 0;
+    long ref_roots = 0, fixed_roots = 0;
     const auto t_ref = eventTimes(tight(o, 1e-14).plant, ref, inputs, o.dt_s, ref_roots);
-    const auto t_rk = eventTimes(rk(o, kSteps).plant, ref, inputs, o.dt_s, rk_roots);
-    CHECK(rk_roots == ref_roots);
-    REQUIRE(t_rk.size() == t_ref.size());
+    const auto t_fixed = eventTimes(fixedErk(o, kSteps).plant, ref, inputs, o.dt_s, fixed_roots);
+    CHECK(fixed_roots == ref_roots);
+    REQUIRE(t_fixed.size() == t_ref.size());
     for (std::size_t i = 0; i < t_ref.size(); ++i) {
       INFO("event " << i << " at t = " << t_ref[i] << " s");
       // The stops' conditioning sets this bound, not the method
       // (docs/performance.md, "Integrator settings: why the defaults"); a
       // step is 6e-5 s long, so an event placed at a step's end fails.
-      CHECK(std::abs(t_rk[i] - t_ref[i]) <= 3e-11);
+      CHECK(std::abs(t_fixed[i] - t_ref[i]) <= 3e-11);
     }
     if (o.plant.fault.enabled) {
       CHECK(!t_ref.empty());
@@ -144,12 +147,12 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("rk_fixed converges at fifth order and takes exactly N steps per sample without events") {
+TEST_CASE("fixed-step ERK converges at fifth order and takes exactly N steps per sample without events") {
   ScenarioOptions o = defaultScenario(paperReference());
   o.plant.fault.enabled = false;
   const ScenarioResult ref = runScenario(tight(o));
-  const ScenarioResult r4 = runScenario(rk(o, 4));
-  const ScenarioResult r8 = runScenario(rk(o, 8));
+  const ScenarioResult r4 = runScenario(fixedErk(o, 4));
+  const ScenarioResult r8 = runScenario(fixedErk(o, 8));
   CHECK(r4.stats.steps == 4 * r4.stats.samples);
   CHECK(r8.stats.steps == 8 * r8.stats.samples);
   // Dormand-Prince 5(4) is FSAL: 6 right-hand sides per step, 7 on the
@@ -162,12 +165,13 @@ TEST_CASE("rk_fixed converges at fifth order and takes exactly N steps per sampl
   CHECK(e4 / e8 > 16.0);
 }
 
-TEST_CASE("rk_fixed: the stuck PIP keeps th2' exactly 0 and breaks away as CVODE does") {
+TEST_CASE("fixed-step ERK: the stuck PIP keeps th2' exactly 0 and breaks away as CVODE does") {
   PlantOptions po;
   po.fault.time_s = 0.0;
   po.fault.mu_Nm = 2e-2;
-  for (Integrator integ : {Integrator::cvode, Integrator::rk_fixed}) {
-    po.integrator = integ;
+  for (int steps : {-1, 8}) {  // -1: CVODE
+    po.integrator = steps > 0 ? Integrator::erk : Integrator::cvode;
+    po.erk_fixed_steps_per_sample = std::max(steps, 0);
     Plant plant(po);
     JointState<double> x;
     x.theta = JointVector<double>(0.3, 0.5, 0.4);
@@ -190,20 +194,19 @@ TEST_CASE("rk_fixed: the stuck PIP keeps th2' exactly 0 and breaks away as CVODE
   }
 }
 
-TEST_CASE("rk_fixed: a diverging plant is a SimulationError; bad step counts are refused") {
+TEST_CASE("fixed-step ERK: a diverging plant is a SimulationError; bad step counts are refused") {
   PlantOptions po;
-  po.integrator = Integrator::rk_fixed;
+  po.integrator = Integrator::erk;
+  po.erk_fixed_steps_per_sample = 8;
   Plant plant(po);
   plant.reset(JointState<double>{}, 0.0);
   CHECK_THROWS_AS(plant.advance(1e-3, JointVector<double>::Constant(1e300)), SimulationError);
-  for (int bad : {0, -1, 100001}) {
-    po.rk_steps_per_sample = bad;
-    CHECK(describe(PlantOptions::validate(po)).find("rk_steps_per_sample") != std::string::npos);
+  for (int bad : {-1, 100001}) {
+    po.erk_fixed_steps_per_sample = bad;
+    CHECK(describe(PlantOptions::validate(po)).find("erk_fixed_steps_per_sample") != std::string::npos);
   }
-  po.rk_steps_per_sample = 8;
+  po.erk_fixed_steps_per_sample = 8;
   CHECK(PlantOptions::validate(po).ok());
   po.max_steps_per_sample = 7;  // fewer than the 8 steps of every sample
-  CHECK(describe(PlantOptions::validate(po)).find("rk_steps_per_sample") != std::string::npos);
-  po.integrator = Integrator::cvode;  // the step count of rk does not bind the others
-  CHECK(PlantOptions::validate(po).ok());
+  CHECK(describe(PlantOptions::validate(po)).find("erk_fixed_steps_per_sample") != std::string::npos);
 }
