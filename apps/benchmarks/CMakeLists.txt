@@ -100,8 +100,13 @@ endif()
 # ---- the closed loop (needs fingersmc::sim and fingersmc::io) --------------
 if(TARGET fingersmc::sim AND TARGET fingersmc::io)
   # The smoke run times the default rate and tolerance only (a few seconds).
-  fingersmc_add_benchmark(fingersmc_bench_closed_loop SOURCES bench_closed_loop.cpp
-    LIBS fingersmc::sim fingersmc::io SMOKE_ARGS "--benchmark_filter=BM_closedLoop/.*/rtol:1e-08/rate_Hz:1000")
+  # bench_plain_cvode.cpp is the same loop as a plain CVODE program: it
+  # calls CVODE itself and uses the plant's internal right-hand side.
+  find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
+  fingersmc_add_benchmark(fingersmc_bench_closed_loop SOURCES bench_closed_loop.cpp bench_plain_cvode.cpp
+    LIBS fingersmc::sim fingersmc::io SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint
+    SMOKE_ARGS "--benchmark_filter=(BM_closedLoop/.*|BM_plainCvode)/rtol:1e-08/rate_Hz:1000")
+  target_include_directories(fingersmc_bench_closed_loop PRIVATE "${PROJECT_SOURCE_DIR}/src/sim")
   target_compile_definitions(fingersmc_bench_closed_loop PRIVATE
     "FINGERSMC_DEFAULT_REFERENCE_CSV=\"${PROJECT_SOURCE_DIR}/data/index_finger_closing.csv\"")
 endif()

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "bench_context.hpp"
+#include "bench_plain_cvode.hpp"
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/scenario.hpp"
@@ -41,12 +42,16 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+const PolynomialReference<double>& paperFit() {
+  static const PolynomialReference<double> ref =
+      io::fitReference(io::readReferenceCsv(FINGERSMC_DEFAULT_REFERENCE_CSV)).polynomial;
+  return ref;
+}
+
 /// rtol for the adaptive runs; fixed_steps > 0 selects ERK with that many
 /// fixed steps per sample (PlantOptions::erk_fixed_steps_per_sample).
 sim::ScenarioOptions scenario(Integrator integrator, double rtol, double dt_s, int fixed_steps = 0) {
-  static const PolynomialReference<double> ref =
-      io::fitReference(io::readReferenceCsv(FINGERSMC_DEFAULT_REFERENCE_CSV)).polynomial;
-  sim::ScenarioOptions o = sim::defaultScenario(ref);
+  sim::ScenarioOptions o = sim::defaultScenario(paperFit());
   o.plant.integrator = integrator;
   o.plant.rtol = rtol;
   o.plant.erk_fixed_steps_per_sample = fixed_steps;
@@ -114,7 +119,37 @@ void BM_closedLoop(benchmark::State& st, Integrator integrator, double rtol, dou
   st.counters["rate_Hz"] = 1.0 / dt_s;
 }
 
+/// The same scenario as a plain CVODE program (bench_plain_cvode.cpp): the
+/// yardstick of BM_closedLoop/cvode/rtol:1e-08 (same tolerances).
+void BM_plainCvode(benchmark::State& st) {
+  const double dt_s = 1e-3, duration_s = sim::ScenarioOptions{}.duration_s;
+  PlainRun r;
+  double wall_s = 0, cpu_s = 0;
+  long runs = 0;
+  try {
+    for (auto _ : st) {
+      const auto start = std::chrono::steady_clock::now();
+      const double cpu_start = threadCpuSeconds();
+      r = runPlainCvodeLoop(paperFit(), dt_s, duration_s);
+      cpu_s += threadCpuSeconds() - cpu_start;
+      wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ++runs;
+    }
+  } catch (const std::exception& e) {
+    failBenchmark(st, e.what());
+    return;
+  }
+  const double simulated_s = static_cast<double>(runs) * static_cast<double>(r.theta.size() - 1) * dt_s;
+  st.counters["ms_per_sim_s"] = 1e3 * wall_s / simulated_s;
+  st.counters["cpu_ms_per_sim_s"] = 1e3 * cpu_s / simulated_s;
+  st.counters["steps_per_sample"] = static_cast<double>(r.steps) / static_cast<double>(r.theta.size() - 1);
+  st.counters["max_err_rad"] = maxError(r.theta, tightRun(dt_s));
+}
+
 void registerAll() {
+  benchmark::RegisterBenchmark("BM_plainCvode/rtol:1e-08/rate_Hz:1000", BM_plainCvode)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   const struct {
     const char* name;
     Integrator integrator;

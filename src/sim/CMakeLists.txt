@@ -13,6 +13,7 @@ add_library(fingersmc_sim STATIC
   plant_dynamics.cpp
   stepper.cpp
   sundials_stepper.cpp
+  small_vector_ops.cpp
   cvode_stepper.cpp
   erk_stepper.cpp
   erk_fixed_stepper.cpp

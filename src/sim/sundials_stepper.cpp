@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "small_vector_ops.hpp"
+
 namespace fingersmc::sim::detail {
 
 SundialsStepper::SundialsStepper(const PlantDynamics& dynamics) : dynamics_(dynamics) {
@@ -19,14 +21,16 @@ SundialsStepper::SundialsStepper(const PlantDynamics& dynamics) : dynamics_(dyna
   // Fused vector operations: a Runge-Kutta stage combination becomes one
   // loop instead of a chain of N_VLinearSum calls. With six states the
   // per-call overhead of SUNDIALS' vector kernels, not the arithmetic, is
-  // the plant's cost (docs/performance.md); the integrators' clones of y
-  // inherit the setting.
+  // the plant's cost (docs/performance.md), so the hottest kernels are
+  // replaced by plain loops as well (useSmallVectorOps); the integrators'
+  // clones of y inherit both settings.
   const int flag = N_VEnableFusedOps_Serial(y_, SUNTRUE);
   if (flag < 0) {
     N_VDestroy(y_);
     SUNContext_Free(&ctx_);
     throw StepperCallError{"N_VEnableFusedOps_Serial", flag};
   }
+  useSmallVectorOps(y_);
   N_VConst(0.0, y_);
 }
 
