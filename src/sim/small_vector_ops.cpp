@@ -8,14 +8,23 @@
 
 #include <cmath>
 
+#include "plant_dynamics.hpp"
+
 namespace fingersmc::sim::detail {
 namespace {
+
+template <int N>
+void linearSumN(sunrealtype a, const sunrealtype* xd, sunrealtype b, const sunrealtype* yd, sunrealtype* zd) {
+  for (int i = 0; i < N; ++i) zd[i] = a * xd[i] + b * yd[i];
+}
 
 void linearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(x);
   const sunrealtype* xd = NV_DATA_S(x);
   const sunrealtype* yd = NV_DATA_S(y);
   sunrealtype* zd = NV_DATA_S(z);
+  if (n == kStates)
+    return linearSumN<kStates>(a, xd, b, yd, zd);  // unrolled: the plant without energy states
   for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
 }
 
@@ -45,11 +54,22 @@ sunrealtype wrmsNorm(N_Vector x, N_Vector w) {
 int linearCombination(int nvec, sunrealtype* c, N_Vector* xs, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(z);
   sunrealtype* zd = NV_DATA_S(z);
-  for (sunindextype i = 0; i < n; ++i) {
-    sunrealtype s = 0.0;
-    for (int k = 0; k < nvec; ++k) s += c[k] * NV_DATA_S(xs[k])[i];
-    zd[i] = s;
+  if (n > kMaxStates) {  // not the plant's: element by element
+    for (sunindextype i = 0; i < n; ++i) {
+      sunrealtype s = 0.0;
+      for (int k = 0; k < nvec; ++k) s += c[k] * NV_DATA_S(xs[k])[i];
+      zd[i] = s;
+    }
+    return 0;
   }
+  // Vector by vector into a local sum (z may be one of the xs), in the
+  // same order of additions as element by element.
+  sunrealtype sum[kMaxStates] = {};
+  for (int k = 0; k < nvec; ++k) {
+    const sunrealtype* xd = NV_DATA_S(xs[k]);
+    for (sunindextype i = 0; i < n; ++i) sum[i] += c[k] * xd[i];
+  }
+  for (sunindextype i = 0; i < n; ++i) zd[i] = sum[i];
   return 0;
 }
 
