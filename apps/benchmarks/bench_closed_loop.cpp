@@ -143,6 +143,7 @@ void BM_plainCvode(benchmark::State& st) {
   st.counters["ms_per_sim_s"] = 1e3 * wall_s / simulated_s;
   st.counters["cpu_ms_per_sim_s"] = 1e3 * cpu_s / simulated_s;
   st.counters["steps_per_sample"] = static_cast<double>(r.steps) / static_cast<double>(r.theta.size() - 1);
+  st.counters["rhs_per_sample"] = static_cast<double>(r.rhs_evals) / static_cast<double>(r.theta.size() - 1);
   st.counters["max_err_rad"] = maxError(r.theta, tightRun(dt_s));
 }
 

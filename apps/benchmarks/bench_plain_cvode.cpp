@@ -53,6 +53,7 @@ struct PlainCvode {
   void* mem = nullptr;
   SUNNonlinearSolver nls = nullptr;
   long steps = 0;
+  long rhs_evals = 0;
 
   explicit PlainCvode(PlantDynamics& dyn) {
     check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
@@ -109,9 +110,11 @@ struct PlainCvode {
       check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime");
       const int flag = CVode(mem, t_stop, y, &t, CV_NORMAL);
       check(flag, "CVode");
-      long n = 0;
+      long n = 0, nf = 0;
       CVodeGetNumSteps(mem, &n);
+      CVodeGetNumRhsEvals(mem, &nf);
       steps += n;
+      rhs_evals += nf;
       if (flag != CV_ROOT_RETURN) return;
       handleRoot(dyn);
     }
@@ -168,6 +171,7 @@ PlainRun runPlainCvodeLoop(const PolynomialReference<double>& reference, double 
     cv.segment(dyn, t0, t_next);
   }
   run.steps = cv.steps;
+  run.rhs_evals = cv.rhs_evals;
   return run;
 }
 

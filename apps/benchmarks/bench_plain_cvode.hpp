@@ -10,10 +10,11 @@
 
 namespace fingersmc::bench {
 
-/// One run's joint angles at every sample (the trace's theta) and CVODE's steps.
+/// One run's joint angles at every sample (the trace's theta) and CVODE's counters.
 struct PlainRun {
   std::vector<JointVector<double>> theta;
   long steps = 0;
+  long rhs_evals = 0;
 };
 
 /// Runs the loop at sampling time dt_s for duration_s (spec 7 defaults).
