@@ -16,6 +16,7 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -192,6 +193,9 @@ int run(int argc, char** argv) {
   // The destination first: an unwritable --out is found before any work.
   finger_sweep::AtomicOutputFile out;
   out.open(options.out_path);
+  // From here until the runs end a signal is a request to stop (exit 128 +
+  // the signal, the journal kept), also while the sweep is being set up.
+  std::optional<finger_sweep::StopOnSignal> stop_on_signal(std::in_place);
   // Standard output keeps no journal (there is no file to resume).
   const bool journaling = !out.toStandardOutput();
   const fingersmc::io::ReferenceData data = fingersmc::io::readReferenceCsv(options.reference_path);
@@ -232,7 +236,6 @@ int run(int argc, char** argv) {
   const bool show_progress = ::isatty(STDERR_FILENO) == 1;
   const auto t0 = std::chrono::steady_clock::now();
   {
-    const finger_sweep::StopOnSignal stop_on_signal;
     hooks.stop = &finger_sweep::StopOnSignal::flag();
     SweepOptions slice = options;
     slice.first_run = span.first;
@@ -240,6 +243,7 @@ int run(int argc, char** argv) {
     finger_sweep::runSweep(slice, reference,
                            show_progress ? finger_sweep::ProgressFn(printProgress) : nullptr, hooks);
   }
+  stop_on_signal.reset();
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - t0;
   if (failed) throw std::runtime_error(failure);
   if (finger_sweep::StopOnSignal::flag().load()) return reportStop(journaling, show_progress, journal, span);
