@@ -24,12 +24,36 @@ if(TARGET fingersmc::pil)
     LIBS fingersmc::pil LABELS "pil")
 endif()
 
+# finger_sim's --scalar and --pil flags without a firmware (refusals, exit 2).
+if(TARGET finger_sim)
+  find_program(FINGERSMC_PIL_CLI_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT FINGERSMC_PIL_CLI_PYTHON)
+    find_package(Python3 COMPONENTS Interpreter REQUIRED)
+    set(FINGERSMC_PIL_CLI_PYTHON ${Python3_EXECUTABLE})
+  endif()
+  set(_cli_pil_controllers smc)
+  foreach(pair IN ITEMS "smc-model:model_sliding_mode.hpp" "ctc:computed_torque.hpp" "pid:pid.hpp")
+    string(REPLACE ":" ";" pair "${pair}")
+    list(GET pair 0 _kind)
+    list(GET pair 1 _header)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/include/fingersmc/${_header})
+      list(APPEND _cli_pil_controllers ${_kind})
+    endif()
+  endforeach()
+  string(REPLACE ";" "," _cli_pil_controllers "${_cli_pil_controllers}")
+  add_test(NAME cli_pil
+    COMMAND ${FINGERSMC_PIL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_pil.py
+            --exe $<TARGET_FILE:finger_sim> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_work
+            --group pil --controllers ${_cli_pil_controllers} --source-dir ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_pil PROPERTIES LABELS "cli;pil" TIMEOUT 300)
+endif()
+
 # ---- the closed-loop driver (host + firmware over the link) -----------------
-if(TARGET fingersmc::sim AND TARGET fingersmc::io AND TARGET fingersmc::pil)
+if(TARGET fingersmc::pil_sim AND TARGET fingersmc::io)
   add_executable(fingersmc_pil_loop
     ${FINGERSMC_PIL_DIR}/pil_loop.cpp ${FINGERSMC_PIL_DIR}/pil_closed_loop.cpp
     ${FINGERSMC_PIL_DIR}/pil_compare.cpp ${FINGERSMC_PIL_DIR}/pil_fault_target.cpp)
-  target_link_libraries(fingersmc_pil_loop PRIVATE fingersmc::pil fingersmc::sim fingersmc::io fingersmc::core
+  target_link_libraries(fingersmc_pil_loop PRIVATE fingersmc::pil_sim fingersmc::io fingersmc::core
     fingersmc_warnings)
   # Its float controller is the reference of the bit-equality runs: no FMA
   # contraction whatever the host's default or -march (as the exact image).
@@ -65,22 +89,17 @@ if(TARGET fingersmc_pil_loop AND FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITI
   endfunction()
 
   # Closed loop, bit-equal to the host's float SMC (both -ffp-contract=off):
-  # the paper scenario (twice: the step's SysTick counts must repeat), a 4x
-  # stronger PIP fault, and a 0.8 model mismatch.
+  # the paper scenario, twice (the step's SysTick counts must repeat). The
+  # other scenarios, the default-flags image, the serial path and the
+  # faults that need no relay run through finger_sim --pil
+  # (pil_finger_sim.cmake).
   set(_exact_ok "bit-equal to the host")
   fingersmc_pil_add_qemu_test(pil_qemu_exact_default 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact --repeat 2)
-  fingersmc_pil_add_qemu_test(pil_qemu_exact_fault_mu 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact
-    --fault-mu 2e-3)
-  fingersmc_pil_add_qemu_test(pil_qemu_exact_model_scale 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact
-    --model-scale 0.8)
   # The same controller through the firmware's C interface (fingersmc_smc_f).
   fingersmc_pil_add_qemu_test(pil_qemu_exact_c_interface 0 ${_exact_ok} path --qemu ${_pil_exact} --expect exact
     --interface c)
-  # Default flags (VFMA on the target): within the derived tolerances.
-  fingersmc_pil_add_qemu_test(pil_qemu_tolerance_default 0 "differences to the host" path
-    --qemu ${_pil_bin}/pil_firmware.elf --expect tolerance)
 
-  # Faults: each one line naming what happened and the sample, status 3.
+  # Faults the relay injects: each one line naming what happened and the sample, status 3.
   fingersmc_pil_add_qemu_test(pil_fault_lost_byte 3 "wrong frame length.* at sample 100$" path
     --qemu ${_pil_exact} --inject drop-byte --at 100)
   fingersmc_pil_add_qemu_test(pil_fault_crc 3 "CRC mismatch.* at sample 150$" path
@@ -95,22 +114,69 @@ if(TARGET fingersmc_pil_loop AND FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITI
     --qemu ${_pil_exact} --inject skip --at 350 --timeout-ms 500)
   fingersmc_pil_add_qemu_test(pil_fault_late_answer 3 "did not answer within 500 ms.* at sample 400$" path
     --qemu ${_pil_exact} --inject delay --at 400 --delay-ms 1500 --timeout-ms 500)
-  fingersmc_pil_add_qemu_test(pil_fault_firmware_reset 3 "the firmware reset.* at sample 100$" path
-    --qemu ${_pil_bin}/pil_firmware_reset_test.elf)
-  fingersmc_pil_add_qemu_test(pil_fault_qemu_missing 3 "qemu-system-arm not found on PATH.* during set-up$" nopath
-    --qemu ${_pil_exact})
   # Not an image QEMU can run (the reference CSV): QEMU ends at once.
   fingersmc_pil_add_qemu_test(pil_fault_qemu_exits_at_start 3 "QEMU \\(index_finger_closing.csv\\) (exited|was killed).* during set-up$"
     path --qemu ${_pil_csv})
-  fingersmc_pil_add_qemu_test(pil_fault_qemu_exits_mid_run 3 "QEMU \\(pil_firmware_exact.elf\\) was killed by signal 9 .* at sample 50$"
-    path --qemu ${_pil_exact} --kill-qemu-at 50)
 
-  # The serial-port path (SerialTarget, termios raw mode) against QEMU's UART0 on a pseudo-terminal.
-  add_test(NAME pil_serial_pty
-    COMMAND bash ${FINGERSMC_PIL_DIR}/pil_serial.sh ${_pil_exact} ${_pil_loop} --csv ${_pil_csv} --expect exact)
-  set_tests_properties(pil_serial_pty PROPERTIES LABELS "embedded;pil" SKIP_RETURN_CODE 77 TIMEOUT 150
-    FIXTURES_REQUIRED fingersmc_pil_images PASS_REGULAR_EXPRESSION "bit-equal to the host")
-  if(NOT FINGERSMC_ARM_NONE_EABI_GCC)
-    set_tests_properties(pil_serial_pty PROPERTIES DISABLED ON)
+  # ---- finger_sim --pil (the program's own PIL path) ------------------------
+  # The trace of --pil against that of --scalar float (pil_sim_compare.sh,
+  # pil_trace_compare.cpp): with -ffp-contract=off on the firmware its 28
+  # common columns are byte-equal (the simulator library cannot fuse a*b+c
+  # with the project's flags on the default x86-64 target: no __FMA__);
+  # with default flags within pil_compare.hpp's tolerances.
+  if(TARGET finger_sim)
+    add_executable(fingersmc_pil_trace_compare ${FINGERSMC_PIL_DIR}/pil_trace_compare.cpp
+      ${FINGERSMC_PIL_DIR}/pil_compare.cpp)
+    target_link_libraries(fingersmc_pil_trace_compare PRIVATE fingersmc::sim fingersmc_warnings)
+    set(_pil_sim $<TARGET_FILE:finger_sim>)
+    set(_pil_compare bash ${FINGERSMC_PIL_DIR}/pil_sim_compare.sh)
+    set(_pil_compare_tools ${_pil_sim} $<TARGET_FILE:fingersmc_pil_trace_compare>)
+    set(_byte_ok "byte-equal to the host's")
+    # fingersmc_pil_add_sim_test(NAME STATUS REGEX ARGS...): as
+    # fingersmc_pil_add_qemu_test, the command given whole.
+    function(fingersmc_pil_add_sim_test name status regex)
+      add_test(NAME ${name} COMMAND ${_pil_check} ${status} ${regex} path ${ARGN})
+      set_tests_properties(${name} PROPERTIES LABELS "embedded;pil" TIMEOUT 150 FIXTURES_REQUIRED fingersmc_pil_images)
+      if(NOT FINGERSMC_ARM_NONE_EABI_GCC OR (NOT FINGERSMC_QEMU_SYSTEM_ARM AND NOT name MATCHES "qemu_missing"))
+        set_tests_properties(${name} PROPERTIES DISABLED ON)
+      endif()
+    endfunction()
+    # The paper scenario, a 4x stronger PIP fault, a 0.8 model mismatch.
+    fingersmc_pil_add_sim_test(pil_sim_exact_default 0 ${_byte_ok}
+      ${_pil_compare} exact ${_pil_compare_tools} -- --pil qemu --pil-image ${_pil_exact})
+    fingersmc_pil_add_sim_test(pil_sim_exact_fault_mu 0 ${_byte_ok}
+      ${_pil_compare} exact ${_pil_compare_tools} --fault-mu 2e-3 -- --pil qemu --pil-image ${_pil_exact})
+    fingersmc_pil_add_sim_test(pil_sim_exact_model_scale 0 ${_byte_ok}
+      ${_pil_compare} exact ${_pil_compare_tools} --model-scale 0.8 -- --pil qemu --pil-image ${_pil_exact})
+    # Default flags (VFMA on the target): within the derived tolerances.
+    fingersmc_pil_add_sim_test(pil_sim_tolerance_default 0 "differences to the host"
+      ${_pil_compare} tolerance ${_pil_compare_tools} -- --pil qemu --pil-image ${_pil_bin}/pil_firmware.elf)
+
+    # Faults: one line naming what happened and the sample, exit 1, no
+    # trace left (pil_sim_fault.sh), no QEMU left (pil_check.sh).
+    set(_pil_fault bash ${FINGERSMC_PIL_DIR}/pil_sim_fault.sh)
+    fingersmc_pil_add_sim_test(pil_sim_fault_qemu_missing 1
+      "^finger_sim: pil: qemu-system-arm not found on PATH.* during set-up$"
+      ${_pil_fault} --no-qemu-on-path ${_pil_sim} --pil qemu --pil-image ${_pil_exact})
+    fingersmc_pil_add_sim_test(pil_sim_fault_timeout 1
+      "^finger_sim: pil: the firmware did not answer within 1 ms .* at sample [0-9]+$"
+      ${_pil_fault} ${_pil_sim} --pil qemu --pil-image ${_pil_exact} --pil-timeout 1e-3)
+    fingersmc_pil_add_sim_test(pil_sim_fault_firmware_reset 1
+      "^finger_sim: pil: the firmware reset.* at sample 100$"
+      ${_pil_fault} ${_pil_sim} --pil qemu --pil-image ${_pil_bin}/pil_firmware_reset_test.elf)
+    fingersmc_pil_add_sim_test(pil_sim_fault_qemu_killed 1
+      "^finger_sim: pil: QEMU \\(pil_firmware_exact.elf\\) was killed by signal 9 .* at sample [0-9]+$"
+      ${_pil_fault} --kill-qemu-after 1 ${_pil_sim} --pil qemu --pil-image ${_pil_exact})
+
+    # The serial-port path (SerialTarget, termios raw mode) against QEMU's
+    # UART0 on a pseudo-terminal, as against a board: byte-equal too.
+    add_test(NAME pil_sim_serial_pty
+      COMMAND bash ${FINGERSMC_PIL_DIR}/pil_serial.sh --as-pil ${_pil_exact}
+              ${_pil_compare} exact ${_pil_compare_tools} --)
+    set_tests_properties(pil_sim_serial_pty PROPERTIES LABELS "embedded;pil" SKIP_RETURN_CODE 77 TIMEOUT 150
+      FIXTURES_REQUIRED fingersmc_pil_images PASS_REGULAR_EXPRESSION ${_byte_ok})
+    if(NOT FINGERSMC_ARM_NONE_EABI_GCC)
+      set_tests_properties(pil_sim_serial_pty PROPERTIES DISABLED ON)
+    endif()
   endif()
 endif()

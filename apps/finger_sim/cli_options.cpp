@@ -108,6 +108,42 @@ void checkRunLength(const CliOptions& out, const RawValues& raw) {
   cli::fail(src, msg.str());
 }
 
+/// Where a key was given (command line or config file), or its flag.
+Source sourceOf(const RawValues& raw, const char* key) {
+  const auto it = raw.find(key);
+  return it != raw.end() ? it->second.source : Source{"", 0, key};
+}
+
+/// The combinations --pil refuses: the firmware runs the paper's SMC in
+/// float, so another controller or --scalar double cannot run on it; the
+/// link options apply only to the target they belong to.
+void checkPil(CliOptions& out, const RawValues& raw) {
+  const bool qemu = out.pil == PilTarget::qemu;
+  const bool serial = out.pil == PilTarget::serial;
+  const struct {
+    const char* key;
+    bool applies;
+    const char* needs;
+  } link_keys[] = {{"pil-image", qemu, "--pil qemu"},
+                   {"baud", serial, "--pil serial:PATH"},
+                   {"pil-timeout", qemu || serial, "--pil"},
+                   {"pil-clock-hz", qemu || serial, "--pil"}};
+  for (const auto& k : link_keys) {
+    if (raw.count(k.key) && !k.applies)
+      cli::fail(sourceOf(raw, k.key), std::string("applies only with ") + k.needs);
+  }
+  if (out.pil == PilTarget::none) return;
+  const std::string controller = cli::controllerName(out.controller);
+  if (controller != "smc") {
+    cli::fail(sourceOf(raw, "pil"),
+              "the firmware runs the paper's SMC (--controller smc) only, not --controller " + controller);
+  }
+  if (raw.count("scalar") && out.controller_scalar != fingersmc::sim::ControllerScalar::float32) {
+    cli::fail(sourceOf(raw, "scalar"), "the firmware computes in float: --pil runs with --scalar float");
+  }
+  out.controller_scalar = fingersmc::sim::ControllerScalar::float32;
+}
+
 }  // namespace
 
 ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out) {
@@ -124,6 +160,7 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, CliOptions& out
   // ignored: --gamma with --controller pid would change nothing.
   cli::checkApplies(infos, raw, cli::controllerName(out.controller), cli::integratorName(out.integrator));
   checkRunLength(out, raw);
+  checkPil(out, raw);
   if (!out.reference_given) {
     out.reference_path = cli::defaultReferencePath();
     if (out.reference_path.empty()) {

@@ -21,6 +21,13 @@ namespace finger_sim {
 using fingersmc::cli::ParseOutcome;
 using fingersmc::cli::UsageError;
 
+/// Where the controller runs (--pil).
+enum class PilTarget {
+  none,    ///< on the host, in finger_sim (default)
+  qemu,    ///< firmware on QEMU's mps2-an386, started and ended by finger_sim
+  serial,  ///< firmware on a board (or QEMU -serial pty) behind a serial port
+};
+
 /// Everything one run needs, SI units. The defaults are the library's: the
 /// paper scenario (spec 7), the controllers' and the plant's own Options.
 struct CliOptions : fingersmc::cli::RunSettings {
@@ -36,6 +43,18 @@ struct CliOptions : fingersmc::cli::RunSettings {
   fingersmc::Vector2<double> gravity_mps2 = fingersmc::Params<double>{}.gravity_mps2;
   int fit_order = fingersmc::io::kDefaultFitOrder;  ///< paper section 4
   std::string config_path;                          ///< the --config file, if any
+  /// The scalar type of the host's controller (the plant stays double).
+  fingersmc::sim::ControllerScalar controller_scalar = fingersmc::sim::ScenarioOptions{}.controller_scalar;
+
+  // Processor-in-the-loop (docs/embedded.md): the controller as firmware.
+  PilTarget pil = PilTarget::none;
+  std::string pil_serial_path;  ///< --pil serial:PATH
+  std::string pil_image;        ///< --pil-image; empty: the build tree's pil_firmware.elf
+  long baud = 115200;           ///< the serial port's rate (--pil serial:PATH)
+  double pil_timeout_s = 2.0;   ///< longest wait for each of the firmware's answers
+  /// The processor clock the summary's share of the sample period assumes:
+  /// the mps2-an386's 25 MHz (its SysTick runs at the processor clock).
+  double pil_clock_hz = 25e6;
 };
 
 /// The largest number of sample intervals N accepted (the runner's

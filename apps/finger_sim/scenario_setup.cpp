@@ -18,6 +18,7 @@ sim::ScenarioOptions scenarioOf(const CliOptions& c,
   o.max_samples = kMaxSamples;
   o.controller = c.controller;  // its gains set by the generated gain options
   o.model_scale = c.model_scale;
+  o.controller_scalar = c.controller_scalar;
   // The controller's model copies the plant's (spec 7), gravity included.
   o.plant.params.gravity_mps2 = c.gravity_mps2;
   o.plant.integrator = c.integrator;

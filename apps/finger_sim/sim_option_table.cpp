@@ -13,6 +13,8 @@ using cli::Group;
 using cli::member;
 using Option = cli::Option<CliOptions>;
 
+const cli::ChoiceTable<fingersmc::sim::ControllerScalar>& scalarChoices();
+
 void addRunRows(cli::OptionTable<CliOptions>& t) {
   t.add(cli::referenceOption<CliOptions>());
   t.add(cli::durationOption<CliOptions>());
@@ -32,6 +34,73 @@ void addControllerRows(cli::OptionTable<CliOptions>& t) {
           .group(Group::controller)
           .summary("The controller's model masses and inertias times K (the plant keeps Table 1)")
           .fields({"model_scale"}));
+  t.add(cli::choiceOption<CliOptions>("scalar", scalarChoices(), member(&CliOptions::controller_scalar))
+            .group(Group::controller)
+            .summary("The controller's scalar type: double, or float as on a microcontroller's FPU (state "
+                     "and reference rounded to float each sample; the plant stays double)")
+            .fields({"controller_scalar"}));
+}
+
+const cli::ChoiceTable<fingersmc::sim::ControllerScalar>& scalarChoices() {
+  using fingersmc::sim::ControllerScalar;
+  static const cli::ChoiceTable<ControllerScalar> table = {
+      {fingersmc::sim::toString(ControllerScalar::float64), ControllerScalar::float64},
+      {fingersmc::sim::toString(ControllerScalar::float32), ControllerScalar::float32}};
+  return table;
+}
+
+Option pilOption() {
+  Option o;
+  o.info.key = "pil";
+  o.info.metavar = "qemu|serial:PATH";
+  o.apply = [](const cli::RawValue& r, CliOptions& c) {
+    const std::string t = cli::trimmed(r.text);
+    const std::string serial = "serial:";
+    if (t == "qemu") {
+      c.pil = PilTarget::qemu;
+    } else if (t.compare(0, serial.size(), serial) == 0 && t.size() > serial.size()) {
+      c.pil = PilTarget::serial;
+      c.pil_serial_path = t.substr(serial.size());
+    } else {
+      cli::fail(r.source, "expected qemu or serial:PATH (got '" + t + "')");
+    }
+  };
+  // Not in all_keys.toml: a mutated config file must not start QEMU.
+  o.show_example = [](const CliOptions&) { return std::string(); };
+  return std::move(o)
+      .group(Group::controller)
+      .summary(
+          "Processor-in-the-loop: the SMC runs as float firmware, lock-step, on QEMU's mps2-an386 "
+          "(started and ended by finger_sim) or on a board behind the serial port PATH; the trace gets "
+          "the column fw_step_cycles")
+      .defaultText("off");
+}
+
+void addPilRows(cli::OptionTable<CliOptions>& t) {
+  t.add(pilOption());
+  t.add(cli::pathOption<CliOptions>("pil-image", member(&CliOptions::pil_image))
+            .group(Group::controller)
+            .summary("The firmware QEMU runs (--pil qemu)")
+            .defaultText("the build tree's tests/pil-cm4/pil_firmware.elf")
+            .example(""));
+  t.add(cli::wholeOption<CliOptions>("baud", "N", member(&CliOptions::baud), 1L, 4000000L)
+            .group(Group::controller)
+            .summary("The serial port's rate (--pil serial:PATH), one termios knows")
+            .unit("Bd")
+            .example(""));
+  t.add(cli::numberOption<CliOptions>("pil-timeout", "S", member(&CliOptions::pil_timeout_s),
+                                      Domain::positive())
+            .group(Group::controller)
+            .summary("Longest wait for each of the firmware's answers (--pil)")
+            .unit("s")
+            .example(""));
+  t.add(cli::numberOption<CliOptions>("pil-clock-hz", "HZ", member(&CliOptions::pil_clock_hz),
+                                      Domain::positive())
+            .group(Group::controller)
+            .summary("Processor clock for the summary's share of the sample period (--pil)")
+            .unit("Hz")
+            .note("mps2-an386")
+            .example(""));
 }
 
 Option gravityOption() {
@@ -90,6 +159,7 @@ cli::OptionTable<CliOptions> makeTable() {
   cli::OptionTable<CliOptions> t;
   addRunRows(t);
   addControllerRows(t);
+  addPilRows(t);
   addPlantRows(t);
   addFaultRows(t);
   t.add(cli::outOption<CliOptions>("Trace CSV to write, one row per control sample"));

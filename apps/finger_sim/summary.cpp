@@ -60,6 +60,20 @@ void printGains(std::ostream& os, const fingersmc::sim::ControllerOptions& contr
       controller);
 }
 
+/// The firmware's line: where it ran, its step's mean and largest cycles
+/// and their share of the sample period at the assumed processor clock.
+void printPil(std::ostream& os, const PilFacts& p, double dt_s, double clock_hz) {
+  char build[16];
+  std::snprintf(build, sizeof build, "0x%08x", static_cast<unsigned>(p.build_id));
+  const double period_cycles = dt_s * clock_hz;
+  os << "firmware   " << p.target << " (build " << build << "), " << p.samples << " samples: step mean "
+     << fmt("%.1f", p.mean_cycles) << ", max " << fmt("%.0f", p.max_cycles) << " cycles"
+     << (p.instructions ? " (instructions, -icount shift=0)" : "") << ", "
+     << fmt("%.2f", 100.0 * p.mean_cycles / period_cycles) << " % mean, "
+     << fmt("%.2f", 100.0 * p.max_cycles / period_cycles) << " % max of the " << fmt("%g", dt_s * 1e3)
+     << " ms sample period at " << fmt("%g", clock_hz * 1e-6) << " MHz\n";
+}
+
 }  // namespace
 
 void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim::ScenarioResult& result,
@@ -68,8 +82,12 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
   const fingersmc::sim::ScenarioOptions& o = *facts.options;
   const fingersmc::sim::SolverStats& s = result.stats;
 
-  os << "finger_sim: " << fingersmc::cli::controllerName(c.controller) << " controller, "
-     << fingersmc::cli::integratorName(c.integrator) << " plant, "
+  const bool is_float = o.controller_scalar == fingersmc::sim::ControllerScalar::float32;
+  os << "finger_sim: " << fingersmc::cli::controllerName(c.controller) << " controller"
+     << (facts.pil != nullptr ? " (float, on the firmware)"
+         : is_float           ? " (float)"
+                              : "")
+     << ", " << fingersmc::cli::integratorName(c.integrator) << " plant, "
      << (c.fault_enabled && c.fault_mu_Nm > 0.0
              ? "PIP fault mu " + fmt("%g", c.fault_mu_Nm) + " N m from " + fmt("%g", c.fault_time_s) +
                    " s (" + fingersmc::cli::frictionName(c.friction) + ")"
@@ -89,6 +107,8 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
      << accuracy << ", gravity " << fmt("%g", o.plant.params.gravity_mps2(0)) << ","
      << fmt("%g", o.plant.params.gravity_mps2(1)) << " m/s^2: " << facts.rows_written << " rows -> "
      << c.out_path << "\n";
+
+  if (facts.pil != nullptr) printPil(os, *facts.pil, o.dt_s, c.pil_clock_hz);
 
   char head[160];
   std::snprintf(head, sizeof head, "%-26s %10s %10s %10s\n", "tracking error [deg]", "MCP", "PIP", "DIP");

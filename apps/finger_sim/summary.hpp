@@ -4,7 +4,9 @@
 // statistics, wall time and real-time factor.
 #pragma once
 
+#include <cstdint>
 #include <ostream>
+#include <string>
 
 #include "cli_options.hpp"
 #include "fingersmc/sim/scenario.hpp"
@@ -16,6 +18,16 @@ namespace finger_sim {
 /// within them.
 inline constexpr double kPaperMaxErrorDeg[3] = {0.1, 0.8, 0.8};
 
+/// What the summary reports of a --pil run.
+struct PilFacts {
+  std::string target;          ///< the link ("QEMU mps2-an386 running pil_firmware.elf", a serial port)
+  std::uint32_t build_id = 0;  ///< the firmware's source revision (its handshake)
+  bool instructions = false;   ///< QEMU: the cycles are instructions (-icount shift=0)
+  double mean_cycles = 0;      ///< the firmware's step, mean over the samples [cycles]
+  double max_cycles = 0;       ///< and its largest
+  long samples = 0;
+};
+
 /// What the summary reports besides the runner's result.
 struct RunFacts {
   const CliOptions* cli = nullptr;
@@ -24,7 +36,8 @@ struct RunFacts {
   fingersmc::JointVector<double> fit_rms_residual_rad = fingersmc::JointVector<double>::Zero();
   double fault_from_s = 0;  ///< rows with t >= this are "after the fault" (inf: none)
   long long rows_written = 0;
-  double wall_time_s = 0;  ///< loop, trace formatting and commit
+  double wall_time_s = 0;         ///< loop, trace formatting and commit
+  const PilFacts* pil = nullptr;  ///< with --pil
 };
 
 void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim::ScenarioResult& result,

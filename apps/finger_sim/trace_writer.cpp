@@ -10,17 +10,23 @@ char* formatShortest(char* out, double x) noexcept {
   return std::to_chars(out, out + 32, x).ptr;
 }
 
-TraceWriter::TraceWriter(const std::string& target, const std::string& flag) : out_(target, flag) {
+TraceWriter::TraceWriter(const std::string& target, const std::string& flag, const std::string& extra_column)
+    : out_(target, flag) {
   out_.write(kTraceHeader);
+  if (!extra_column.empty()) out_.write("," + extra_column);
   out_.write("\n");
 }
 
-void TraceWriter::write(const TraceRow& row) {
-  char line[kTraceColumns * 33];
+void TraceWriter::writeLine(const TraceRow& row, const double* extra) {
+  char line[(kTraceColumns + 1) * 33];
   char* p = line;
   for (int i = 0; i < kTraceColumns; ++i) {
     if (i > 0) *p++ = ',';
     p = formatShortest(p, row[static_cast<std::size_t>(i)]);
+  }
+  if (extra != nullptr) {
+    *p++ = ',';
+    p = formatShortest(p, *extra);
   }
   *p++ = '\n';
   out_.write(std::string_view(line, static_cast<std::size_t>(p - line)));

@@ -30,11 +30,15 @@ using fingersmc::cli::OutputWriteError;
 class TraceWriter {
  public:
   /// Checks the target and creates the temporary file; throws
-  /// OutputPathError naming `flag` (e.g. "--out").
-  TraceWriter(const std::string& target, const std::string& flag);
+  /// OutputPathError naming `flag` (e.g. "--out"). A non-empty
+  /// `extra_column` is one more column after kTraceHeader's (--pil's
+  /// fw_step_cycles); without it the header is kTraceHeader alone.
+  TraceWriter(const std::string& target, const std::string& flag, const std::string& extra_column = "");
 
   /// Appends one row (buffered). Throws OutputWriteError.
-  void write(const TraceRow& row);
+  void write(const TraceRow& row) { writeLine(row, nullptr); }
+  /// Appends one row and the extra column's value.
+  void write(const TraceRow& row, double extra) { writeLine(row, &extra); }
   /// Renames the finished trace onto the target. Throws OutputWriteError.
   void commit() { out_.commit(); }
 
@@ -42,6 +46,8 @@ class TraceWriter {
   long long rows() const noexcept { return rows_; }
 
  private:
+  void writeLine(const TraceRow& row, const double* extra);
+
   fingersmc::cli::AtomicOutput out_;
   long long rows_ = 0;
 };

@@ -15,3 +15,12 @@ add_library(fingersmc_pil STATIC
 add_library(fingersmc::pil ALIAS fingersmc_pil)
 target_link_libraries(fingersmc_pil PUBLIC fingersmc::core PRIVATE $<BUILD_INTERFACE:fingersmc_warnings>)
 target_compile_features(fingersmc_pil PUBLIC cxx_std_17)
+
+# The link as runScenario's external controller (finger_sim --pil and the
+# test driver): only where the simulator is built.
+if(TARGET fingersmc::sim)
+  add_library(fingersmc_pil_sim STATIC scenario_link.cpp)
+  add_library(fingersmc::pil_sim ALIAS fingersmc_pil_sim)
+  target_link_libraries(fingersmc_pil_sim PUBLIC fingersmc::pil fingersmc::sim
+    PRIVATE $<BUILD_INTERFACE:fingersmc_warnings>)
+endif()

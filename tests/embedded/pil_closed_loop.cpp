@@ -1,26 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pil_closed_loop.hpp"
 
-#include <stdexcept>
-#include <string>
-#include <variant>
-
 namespace fingersmc::pil::test {
-
-SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOptions& o) {
-  const auto* own = std::get_if<SlidingModeController<double>::Options>(&o.controller);
-  if (own == nullptr)
-    throw std::invalid_argument(std::string("the firmware runs the paper's SMC, the scenario names ") +
-                                sim::controllerName(o.controller));
-  // As scenario.cpp's effectiveOptions(): dt, allocation and model of the scenario.
-  SlidingModeController<double>::Options d = *own;
-  d.dt_s = o.dt_s;
-  d.allocation = o.allocation;
-  d.model = o.controller_model_from_plant ? o.plant.params : own->model;
-  d.model.mass_kg *= o.model_scale;
-  d.model.inertia_kgm2 *= o.model_scale;
-  return castControllerOptions<float, SlidingModeController<double>>(d);
-}
 
 std::vector<LoopRow> runClosedLoop(const sim::ScenarioOptions& o, const ControllerHook& controller) {
   // runScenario's own loop (plant, sensor, tendons, divergence bounds),

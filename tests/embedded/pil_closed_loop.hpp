@@ -2,7 +2,8 @@
 // The closed loop of the processor-in-the-loop driver: runScenario with an
 // external controller (measure, reference at t_k = k dt, controller step,
 // plant advance), the controller behind a hook, so that the firmware and
-// a host controller run the same loop as finger_sim.
+// a host controller run the same loop as finger_sim (the firmware side of
+// it is fingersmc/pil/scenario_link.hpp, which finger_sim --pil uses).
 #pragma once
 
 #include <cstdint>
@@ -37,9 +38,5 @@ struct LoopRow {
 /// Runs the scenario (runScenario with `controller` outside) and returns
 /// one row per sample: the true state at t_k and the controller's output.
 std::vector<LoopRow> runClosedLoop(const sim::ScenarioOptions& o, const ControllerHook& controller);
-
-/// The SMC options runScenario gives its controller (the scenario's dt,
-/// allocation and controller model), in float for a float controller.
-SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOptions& o);
 
 }  // namespace fingersmc::pil::test

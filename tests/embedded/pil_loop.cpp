@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Closed-loop processor-in-the-loop driver (until finger_sim has --pil):
-// the paper scenario with the simulated finger on the host and the SMC
-// running as firmware (QEMU or a serial port), then the same loop with the
-// host's own SlidingModeController<float>, compared.
+// Closed-loop processor-in-the-loop test driver: the paper scenario with
+// the simulated finger on the host and the SMC running as firmware (QEMU
+// or a serial port), then the same loop with the host's own
+// SlidingModeController<float>, compared. finger_sim --pil is the program
+// that runs it; this driver keeps what the tests need beyond it: the relay
+// that injects link faults, repeated runs whose step timing must agree,
+// and the firmware's C interface.
 //
 //   pil_loop --csv REF.csv (--qemu IMAGE.elf | --serial TTY [--baud N])
 //            [--fault-mu MU] [--model-scale K] [--expect exact|tolerance]
 //            [--timeout-ms MS] [--repeat N] [--interface cpp|c]
-//            [--inject FAULT --at K [--delay-ms MS]] [--kill-qemu-at K]
+//            [--inject FAULT --at K [--delay-ms MS]]
 //
 // --expect exact: every u, force, sigma and u_eq_hat of every sample and the
 // whole trajectory must equal the host's bit for bit (both built with
@@ -15,11 +18,9 @@
 // --repeat N: N firmware runs whose SysTick counts must all be equal.
 // --interface c: the firmware runs the controller through its C interface
 // (compared with the same host C++ controller).
-// --inject / --kill-qemu-at: the fault tests (pil_fault_target.hpp).
+// --inject: the fault tests (pil_fault_target.hpp).
 // Exit status: 0 ok, 1 comparison failed, 2 bad usage, 3 link fault (one
 // line on stderr naming it and the sample).
-#include <signal.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +33,7 @@
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/pil/link.hpp"
+#include "fingersmc/pil/scenario_link.hpp"
 #include "pil_closed_loop.hpp"
 #include "pil_compare.hpp"
 #include "pil_fault_target.hpp"
@@ -50,7 +52,7 @@ struct Args {
   double fault_mu = -1, model_scale = 1;
   std::string expect = "none";
   pil::PilInterface interface = pil::PilInterface::cpp;
-  long timeout_ms = 2000, repeat = 1, inject_at = -1, kill_at = -1, delay_ms = 0;
+  long timeout_ms = 2000, repeat = 1, inject_at = -1, delay_ms = 0;
   std::optional<pil::test::InjectedFault> inject;
 };
 
@@ -92,8 +94,6 @@ Args parse(int argc, char** argv) {
       a.repeat = static_cast<long>(number(f, v));
     else if (f == "--at")
       a.inject_at = static_cast<long>(number(f, v));
-    else if (f == "--kill-qemu-at")
-      a.kill_at = static_cast<long>(number(f, v));
     else if (f == "--delay-ms")
       a.delay_ms = static_cast<long>(number(f, v));
     else if (f == "--interface") {
@@ -120,30 +120,16 @@ Args parse(int argc, char** argv) {
 }
 
 StepOutput fromCommand(const pil::PilCommand& c) {
+  const sim::ExternalStep e = pil::externalStepOf(c);
   StepOutput s;
-  s.u = c.u_Nm.cast<double>();
-  s.forces.flexor = c.forces.flexor.cast<double>();
-  s.forces.extensor = c.forces.extensor.cast<double>();
-  s.sigma = c.sigma_rad_s.cast<double>();
-  s.u_eq_hat = c.u_eq_hat_Nm.cast<double>();
-  s.fault = c.fault;
-  s.clipped = c.status == Status::clipped || c.allocation_status == Status::clipped;
+  s.u = e.u;
+  s.forces = e.forces;
+  s.sigma = e.sigma;
+  s.u_eq_hat = e.u_eq_hat;
+  s.fault = e.fault;
+  s.clipped = e.clipped;
   s.step_ticks = c.step_ticks;
   return s;
-}
-
-JointState<float> toFloat(const JointState<double>& x) {
-  JointState<float> y;
-  y.theta = x.theta.cast<float>();
-  y.omega = x.omega.cast<float>();
-  return y;
-}
-ReferenceSample<float> toFloat(const ReferenceSample<double>& r) {
-  ReferenceSample<float> y;
-  y.theta = r.theta.cast<float>();
-  y.omega = r.omega.cast<float>();
-  y.alpha = r.alpha.cast<float>();
-  return y;
 }
 
 /// One run with the controller on the target; the wall time of the loop
@@ -151,13 +137,10 @@ ReferenceSample<float> toFloat(const ReferenceSample<double>& r) {
 std::vector<LoopRow> runFirmware(const Args& a, const sim::ScenarioOptions& o, double& loop_s,
                                  std::uint32_t& build) {
   std::unique_ptr<pil::Target> target;
-  pil::QemuTarget* qemu = nullptr;
   if (!a.image.empty()) {
     pil::QemuOptions q;
     q.image = a.image;
-    auto t = std::make_unique<pil::QemuTarget>(q);
-    qemu = t.get();
-    target = std::move(t);
+    target = std::make_unique<pil::QemuTarget>(q);
   } else {
     target = std::make_unique<pil::SerialTarget>(a.serial, a.baud);
   }
@@ -169,27 +152,26 @@ std::vector<LoopRow> runFirmware(const Args& a, const sim::ScenarioOptions& o, d
     link = relay.get();
   }
   pil::PilController controller(*link, std::chrono::milliseconds(a.timeout_ms));
-  build = controller.handshake(pil::test::effectiveSmcOptions(o), a.interface).build_id;
+  build = controller.handshake(pil::effectiveSmcOptions(o), a.interface).build_id;
   const auto start = std::chrono::steady_clock::now();
   std::vector<LoopRow> rows = pil::test::runClosedLoop(
       o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref) {
-        if (k == a.kill_at && qemu != nullptr) ::kill(qemu->pid(), SIGKILL);  // QEMU ends mid-run
         if (k == 0) controller.reset(seen.theta.cast<float>());
-        return fromCommand(controller.step(k, toFloat(seen), toFloat(ref)));
+        return fromCommand(controller.step(k, pil::toFloat(seen), pil::toFloat(ref)));
       });
   loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rows;
 }
 
 std::vector<LoopRow> runHost(const sim::ScenarioOptions& o) {
-  SlidingModeController<float> c(pil::test::effectiveSmcOptions(o));
+  SlidingModeController<float> c(pil::effectiveSmcOptions(o));
   return pil::test::runClosedLoop(
       o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref) {
-        const JointState<float> x = toFloat(seen);
+        const JointState<float> x = pil::toFloat(seen);
         if (k == 0) c.reset(x.theta);
         TendonForces<float> f;
         StepOutput s;
-        s.u = c.step(x, toFloat(ref), f).cast<double>();
+        s.u = c.step(x, pil::toFloat(ref), f).cast<double>();
         s.forces.flexor = f.flexor.cast<double>();
         s.forces.extensor = f.extensor.cast<double>();
         s.sigma = c.sigma().cast<double>();

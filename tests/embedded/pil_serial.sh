@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
 # The serial-port path of the processor-in-the-loop link on QEMU:
-#   pil_serial.sh <image.elf> <command...>
+#   pil_serial.sh [--as-pil] <image.elf> <command...>
 # Starts QEMU with UART0 on a pseudo-terminal (-serial pty), reads the
 # terminal's path from QEMU's start-up message, and runs the command with
-# "--serial <pty>" appended, as it would run against a board's USB serial
+# "--serial <pty>" appended (with --as-pil: "--pil serial:<pty>", as
+# finger_sim takes it), as it would run against a board's USB serial
 # port. QEMU is killed and reaped on every exit path.
 # Exit 77 (skip) only when qemu-system-arm is absent.
 set -euo pipefail
+as_pil=0
+if [ "${1:-}" = --as-pil ]; then
+  as_pil=1
+  shift
+fi
 image=$1
 shift
 if ! command -v qemu-system-arm >/dev/null 2>&1; then
@@ -40,4 +46,8 @@ if [ -z "$pty" ]; then
   exit 1
 fi
 echo "pil_serial: QEMU's UART0 is $pty"
-"$@" --serial "$pty"
+if [ "$as_pil" -eq 1 ]; then
+  "$@" --pil "serial:$pty"
+else
+  "$@" --serial "$pty"
+fi
