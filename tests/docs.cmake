@@ -26,5 +26,5 @@ if(FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITIZE)
     COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.py
             --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
   set_tests_properties(docs_commands PROPERTIES LABELS "docs" TIMEOUT 900 RUN_SERIAL TRUE
-    DEPENDS "embedded_cross_build;embedded_qemu_replay;embedded_qemu_replay_exact;embedded_consumer_subdirectory;embedded_consumer_fetchcontent;embedded_consumer_find_package;bad_input_cli;test_c_api")
+    DEPENDS "pil_cross_build;embedded_cross_build;embedded_qemu_replay;embedded_qemu_replay_exact;embedded_consumer_subdirectory;embedded_consumer_fetchcontent;embedded_consumer_find_package;bad_input_cli;test_c_api")
 endif()
