@@ -31,6 +31,19 @@ namespace sim = fingersmc::sim;
 using finger_sim::CliOptions;
 using finger_sim::UsageError;
 
+/// Runs `simulate`; when it fails and --keep-partial is given, the rows
+/// written so far are committed before the failure is reported.
+template <class Simulate>
+sim::ScenarioResult runKeepingPartial(const CliOptions& cli, finger_sim::TraceWriter& writer,
+                                      Simulate&& simulate) {
+  try {
+    return simulate();
+  } catch (const sim::SimulationError&) {
+    if (cli.keep_partial) writer.commit();
+    throw;
+  }
+}
+
 /// The run itself: on the host, or with --pil on the firmware (one more
 /// trace column, the firmware's step time).
 sim::ScenarioResult runLoop(const CliOptions& cli, const sim::ScenarioOptions& options,
@@ -71,7 +84,8 @@ int run(int argc, char** argv) {
 
   const auto start = std::chrono::steady_clock::now();
   std::optional<finger_sim::PilFacts> pil;
-  const sim::ScenarioResult result = runLoop(cli, options, writer, tracking, pil);
+  const sim::ScenarioResult result =
+      runKeepingPartial(cli, writer, [&] { return runLoop(cli, options, writer, tracking, pil); });
   writer.commit();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
