@@ -13,9 +13,20 @@
 namespace fingersmc::sim::detail {
 namespace {
 
+// The serial vector's results bit for bit: it computes a (x + y) when
+// a == b and a (x - y) when a == -b; every other case of its own
+// (a or b = +-1, z aliasing x or y) equals a x + b y exactly.
 template <int N>
-void linearSumN(sunrealtype a, const sunrealtype* xd, sunrealtype b, const sunrealtype* yd, sunrealtype* zd) {
-  for (int i = 0; i < N; ++i) zd[i] = a * xd[i] + b * yd[i];
+void linearSumN(sunrealtype a, const sunrealtype* xd, sunrealtype b, const sunrealtype* yd, sunrealtype* zd,
+                sunindextype n) {
+  const sunindextype len = N > 0 ? N : n;
+  if (a == b) {
+    for (sunindextype i = 0; i < len; ++i) zd[i] = a * (xd[i] + yd[i]);
+  } else if (a == -b) {
+    for (sunindextype i = 0; i < len; ++i) zd[i] = a * (xd[i] - yd[i]);
+  } else {
+    for (sunindextype i = 0; i < len; ++i) zd[i] = a * xd[i] + b * yd[i];
+  }
 }
 
 void linearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
@@ -23,9 +34,8 @@ void linearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z)
   const sunrealtype* xd = NV_DATA_S(x);
   const sunrealtype* yd = NV_DATA_S(y);
   sunrealtype* zd = NV_DATA_S(z);
-  if (n == kStates)
-    return linearSumN<kStates>(a, xd, b, yd, zd);  // unrolled: the plant without energy states
-  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  if (n == kStates) return linearSumN<kStates>(a, xd, b, yd, zd, n);  // unrolled: the plant's usual length
+  linearSumN<0>(a, xd, b, yd, zd, n);
 }
 
 void scale(sunrealtype c, N_Vector x, N_Vector z) {
@@ -52,6 +62,10 @@ sunrealtype wrmsNorm(N_Vector x, N_Vector w) {
 }
 
 int linearCombination(int nvec, sunrealtype* c, N_Vector* xs, N_Vector z) {
+  if (nvec == 2) {  // the serial vector's linear sum, as the serial vector does
+    linearSum(c[0], xs[0], c[1], xs[1], z);
+    return 0;
+  }
   const sunindextype n = NV_LENGTH_S(z);
   sunrealtype* zd = NV_DATA_S(z);
   if (n > kMaxStates) {  // not the plant's: element by element
