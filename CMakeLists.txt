@@ -133,14 +133,16 @@ if(FINGERSMC_BUILD_TESTS)
   enable_testing()
 endif()
 
+# The Python package (pyproject.toml, python/): pip configures this project
+# with it ON and FINGERSMC_MASTER_PROJECT OFF, so that only the extension
+# module and what it links (core, io, sim and the programs' option
+# libraries of apps/) are built. Declared before apps/, which reads it.
+option(FINGERSMC_BUILD_PYTHON "Build the Python extension module fingersmc._core (nanobind; pip install .)" OFF)
+
 # The compiled libraries (src/) append themselves to this list.
 set(FINGERSMC_EXPORT_TARGETS "")
 add_subdirectory(src)
 add_subdirectory(apps)
-# The Python package (pyproject.toml, python/): pip configures this project
-# with it ON and FINGERSMC_MASTER_PROJECT OFF, so that only the extension
-# module and what it links (core, io) are built.
-option(FINGERSMC_BUILD_PYTHON "Build the Python extension module fingersmc._core (nanobind; pip install .)" OFF)
 if(FINGERSMC_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

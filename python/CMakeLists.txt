@@ -1,8 +1,13 @@
 # The Python extension module fingersmc._core (nanobind) and its type stubs.
 # pip builds it through pyproject.toml (scikit-build-core), which configures
 # the top-level project with FINGERSMC_BUILD_PYTHON=ON and
-# FINGERSMC_MASTER_PROJECT=OFF: only the core, fingersmc::io and this module
-# are built (no tests, apps, benchmarks or C++ install rules).
+# FINGERSMC_MASTER_PROJECT=OFF: only the core, fingersmc::io, fingersmc::sim
+# (SUNDIALS), the libraries of finger_sim and finger_sweep and this module
+# are built (no tests, programs, benchmarks or C++ install rules).
+if(NOT TARGET finger_sim_options OR NOT TARGET finger_sweep_options)
+  message(FATAL_ERROR "FINGERSMC_BUILD_PYTHON needs FINGERSMC_BUILD_SIM and FINGERSMC_BUILD_IO "
+                      "(run_scenario and sweep run finger_sim's and finger_sweep's code)")
+endif()
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 # nanobind comes from PyPI through pip's build isolation (Debian 12 does not
 # package it); its CMake package sits inside the Python package.
@@ -23,9 +28,13 @@ nanobind_add_module(fingersmc_python NB_STATIC NOMINSIZE
   src/bind_params.cpp
   src/bind_model.cpp
   src/bind_controllers.cpp
-  src/bind_reference.cpp)
+  src/bind_reference.cpp
+  src/bind_scenario.cpp
+  src/bind_sweep.cpp
+  src/program_options.cpp)
 set_target_properties(fingersmc_python PROPERTIES OUTPUT_NAME _core)
-target_link_libraries(fingersmc_python PRIVATE fingersmc::core fingersmc::io fingersmc_warnings)
+target_link_libraries(fingersmc_python PRIVATE fingersmc::core fingersmc::io finger_sim_options finger_sweep_options
+                      fingersmc_warnings)
 # nanobind's headers as system headers: our warnings (-Wconversion, as
 # errors with FINGERSMC_WARNINGS_AS_ERRORS) are for our code, and some of
 # nanobind's templates trip them once instantiated with our type casters.
@@ -39,5 +48,10 @@ nanobind_add_stub(fingersmc_python_stub
   PYTHON_PATH $<TARGET_FILE_DIR:fingersmc_python>
   DEPENDS fingersmc_python)
 
-install(TARGETS fingersmc_python LIBRARY DESTINATION fingersmc)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION fingersmc)
+# The component: pip installs only it (pyproject.toml's install.components),
+# not the programs whose libraries the module links.
+install(TARGETS fingersmc_python LIBRARY DESTINATION fingersmc COMPONENT python)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION fingersmc COMPONENT python)
+# The shipped reference inside the package, so that an installed wheel runs
+# the paper scenario without the source tree (fingersmc/_paths.py).
+install(FILES ${PROJECT_SOURCE_DIR}/data/index_finger_closing.csv DESTINATION fingersmc/data COMPONENT python)

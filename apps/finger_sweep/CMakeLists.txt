@@ -20,7 +20,8 @@ add_library(finger_sweep_options STATIC
   sweep_journal.cpp
   sweep_merge.cpp
   sweep_resume.cpp
-  sweep_shard_file.cpp)
+  sweep_shard_file.cpp
+  sweep_validation.cpp)
 target_include_directories(finger_sweep_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finger_sweep_options PUBLIC fingersmc::sim fingersmc::io fingersmc_cli Threads::Threads
                       PRIVATE CLI11::CLI11 fingersmc_warnings)

@@ -35,6 +35,7 @@
 #include "sweep_resume.hpp"
 #include "sweep_runner.hpp"
 #include "sweep_shard_file.hpp"
+#include "sweep_validation.hpp"
 
 namespace {
 
@@ -44,42 +45,6 @@ using finger_sweep::RunSpan;
 using finger_sweep::SweepOptions;
 using finger_sweep::SweepRow;
 using finger_sweep::UsageError;
-
-/// Checks the scenarios the ranges can produce before anything runs: the
-/// first run's draws with every range at its minimum and at its maximum.
-void validateScenarios(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference) {
-  finger_sweep::RunDraw draw = finger_sweep::drawRun(options.ranges, options.seed, 0);
-  for (int corner = 0; corner < 2; ++corner) {
-    const auto& r = options.ranges;
-    auto pick = [corner](const finger_sweep::Range& range) { return corner == 0 ? range.min : range.max; };
-    const double scale = corner == 0 ? 1.0 - r.model_error_fraction : 1.0 + r.model_error_fraction;
-    for (fingersmc::JointVector<double>* v :
-         {&draw.mass_scale, &draw.inertia_scale, &draw.length_scale, &draw.viscous_scale}) {
-      v->setConstant(scale);
-    }
-    draw.fault_mu_Nm = pick(r.fault_mu_Nm);
-    draw.fault_time_s = pick(r.fault_time_s);
-    draw.angle_noise_std_rad = pick(r.angle_noise_std_rad);
-    draw.rate_noise_std_rad_s = pick(r.rate_noise_std_rad_s);
-    draw.angle_quantum_rad = pick(r.angle_quantum_rad);
-    if (r.force_limited) draw.force_limit_N = pick(r.force_limit_N);
-    const sim::ScenarioOptions o = finger_sweep::scenarioForRun(options, reference, draw);
-    const fingersmc::ValidationReport report = sim::ScenarioOptions::validate(o);
-    if (!report.ok()) {
-      const std::string field = report[0].field;
-      if (field == "controller") {
-        throw UsageError(std::string("--controller: ") + sim::controllerName(options.controller) + ": " +
-                         report[0].problem);
-      }
-      // A field an option sets is named by its flag; the others (a drawn
-      // model out of the library's bounds) by the scenario's field.
-      if (!fingersmc::cli::flagOfField(finger_sweep::sweepOptionInfos(), field).empty()) {
-        throw UsageError(fingersmc::cli::refusalLine(finger_sweep::sweepOptionInfos(), report));
-      }
-      throw UsageError("the scenario does not validate: " + sim::describe(report));
-    }
-  }
-}
 
 void printProgress(long done, long total, double elapsed_s) {
   const double left =
@@ -196,7 +161,7 @@ int run(int argc, char** argv) {
   const bool journaling = !out.toStandardOutput();
   const fingersmc::io::ReferenceData data = fingersmc::io::readReferenceCsv(options.reference_path);
   const fingersmc::PolynomialReference<double> reference = fingersmc::io::fitReference(data).polynomial;
-  validateScenarios(options, reference);
+  finger_sweep::validateScenarios(options, reference);
 
   // Interruption and shards: the journal, the runs it holds, the slice.
   const RunSpan span = finger_sweep::runsOfProcess(options.first_run, options.runs, options.shard);

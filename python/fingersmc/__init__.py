@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """fingersmc from Python: the finger model, tendon statics, controllers and
-reference trajectory of the C++ core (fingersmc._core, built with nanobind).
+reference trajectory of the C++ core (fingersmc._core, built with nanobind),
+and finger_sim's and finger_sweep's runs (run_scenario, sweep: the programs'
+options, defaults, messages and files, on threads or a Dask cluster).
 
 SI units throughout; names follow the C++ ones in snake_case
 (``massMatrix`` -> ``Model.mass_matrix``) and every option keeps its C++
@@ -28,8 +30,11 @@ from ._core import (
     ReferenceSampleF32,
     fit_reference,
     parse_reference_csv,
+    SimulationError,
     read_reference_csv,
 )
+from ._scenario import Trace, run_scenario
+from ._sweep import SweepResult, sweep
 
 # The controller classes (Smc, SmcModel, Ctc, Pid, ... and their F32 twins)
 # come from the C++ registry, so that a controller added there is exported
@@ -78,8 +83,13 @@ __all__ = [
     "ReferenceFit",
     "ReferenceSample",
     "ReferenceSampleF32",
+    "SimulationError",
+    "SweepResult",
+    "Trace",
     "controller",
     "fit_reference",
     "parse_reference_csv",
     "read_reference_csv",
+    "run_scenario",
+    "sweep",
 ] + [cls.__name__ for r in (CONTROLLERS, CONTROLLERS_F32) for cls in r.values()]

@@ -13,5 +13,7 @@ void bindParams(nb::module_& m);
 void bindModel(nb::module_& m);
 void bindControllers(nb::module_& m);
 void bindReference(nb::module_& m);
+void bindScenario(nb::module_& m);
+void bindSweep(nb::module_& m);
 
 }  // namespace fingersmc::py

@@ -12,4 +12,6 @@ NB_MODULE(_core, m) {
   fingersmc::py::bindModel(m);
   fingersmc::py::bindControllers(m);
   fingersmc::py::bindReference(m);
+  fingersmc::py::bindScenario(m);
+  fingersmc::py::bindSweep(m);
 }

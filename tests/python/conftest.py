@@ -44,3 +44,32 @@ def assert_bitwise(actual, expected, what, dtype=np.float64):
     if not np.array_equal(bits(actual, dtype), bits(want, dtype)):
         diff = np.max(np.abs(actual.astype(np.float64) - want.astype(np.float64)))
         raise AssertionError(f"{what}: differs from C++ (max |diff| {diff:g})\n{actual}\n{want}")
+
+
+def _program(env: str) -> pathlib.Path:
+    path = os.environ.get(env)
+    if not path:
+        pytest.skip(f"{env} not set: run through ctest -R python_package")
+    return pathlib.Path(path)
+
+
+@pytest.fixture(scope="session")
+def finger_sim() -> pathlib.Path:
+    """The finger_sim program of the same tree (scripts/python-test.sh sets it)."""
+    return _program("FINGERSMC_FINGER_SIM")
+
+
+@pytest.fixture(scope="session")
+def finger_sweep() -> pathlib.Path:
+    """The finger_sweep program of the same tree."""
+    return _program("FINGERSMC_FINGER_SWEEP")
+
+
+def require(module: str):
+    """Imports an optional test dependency; the ctest run installs them all
+    (FINGERSMC_TEST_EXTRAS=1), so there a missing one fails instead of skipping."""
+    if os.environ.get("FINGERSMC_TEST_EXTRAS") == "1":
+        import importlib
+
+        return importlib.import_module(module)
+    return pytest.importorskip(module)
