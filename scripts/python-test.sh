@@ -2,9 +2,13 @@
 # The Python package's test (ctest python_package): builds the package with
 # pip, installs it with its test extra into a fresh venv of each interpreter
 # and runs tests/python with pytest there, against the C++ values printed by
-# the fingersmc_py_reference helper.
+# the fingersmc_py_reference helper, and run_scenario and sweep against the
+# finger_sim and finger_sweep programs of the same tree (their files and
+# messages byte for byte). The venvs get the dask and pandas extras and
+# matplotlib (docs/examples/fig8.py), so that no test skips for want of them.
 #
 #   scripts/python-test.sh --source DIR --work DIR --cpp-reference EXE
+#                          --finger-sim EXE --finger-sweep EXE
 #                          [--python PY]... [--build-each]
 #
 # Interpreters: the machine's python3 (first on PATH) and Debian's
@@ -17,20 +21,24 @@
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-source_dir="" work="" cpp_reference="" build_each=0
+source_dir="" work="" cpp_reference="" finger_sim="" finger_sweep="" build_each=0
 pythons=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --source) source_dir="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
     --cpp-reference) cpp_reference="$2"; shift 2 ;;
+    --finger-sim) finger_sim="$2"; shift 2 ;;
+    --finger-sweep) finger_sweep="$2"; shift 2 ;;
     --python) pythons+=("$2"); shift 2 ;;
     --build-each) build_each=1; shift ;;
     *) echo "python-test.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-if [ -z "$source_dir" ] || [ -z "$work" ] || [ -z "$cpp_reference" ]; then
-  echo "usage: python-test.sh --source DIR --work DIR --cpp-reference EXE [--python PY]... [--build-each]" >&2
+if [ -z "$source_dir" ] || [ -z "$work" ] || [ -z "$cpp_reference" ] || [ -z "$finger_sim" ] ||
+   [ -z "$finger_sweep" ]; then
+  echo "usage: python-test.sh --source DIR --work DIR --cpp-reference EXE --finger-sim EXE --finger-sweep EXE" \
+       "[--python PY]... [--build-each]" >&2
   exit 2
 fi
 [ ${#pythons[@]} -gt 0 ] || pythons=(python3 /usr/bin/python3)
@@ -67,9 +75,10 @@ for py in "${pythons[@]}"; do
   else
     echo "python-test.sh: reusing ${wheels[$abi]##*/} (same ABI)"
   fi
-  "$venv/bin/python" -m pip install --disable-pip-version-check -q "${wheels[$abi]}[test]"
+  "$venv/bin/python" -m pip install --disable-pip-version-check -q "${wheels[$abi]}[test,dask,pandas]" matplotlib
   if ! (cd "$work" && PYTHONDONTWRITEBYTECODE=1 FINGERSMC_SOURCE_DIR="$source_dir" \
-        FINGERSMC_CPP_REFERENCE_JSON="$work/cpp_reference.json" \
+        FINGERSMC_CPP_REFERENCE_JSON="$work/cpp_reference.json" FINGERSMC_TEST_EXTRAS=1 \
+        FINGERSMC_FINGER_SIM="$finger_sim" FINGERSMC_FINGER_SWEEP="$finger_sweep" \
         "$venv/bin/python" -m pytest -q -p no:cacheprovider "$source_dir/tests/python"); then
     failed=1
   fi

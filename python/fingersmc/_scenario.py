@@ -55,6 +55,7 @@ class Trace:
         return self._rows
 
     def __len__(self) -> int:
+        """The number of rows, one per control sample (N + 1)."""
         return int(self._rows.shape[0])
 
     def __getitem__(self, name: str) -> np.ndarray:
@@ -70,6 +71,7 @@ class Trace:
         return iter(COLUMNS)
 
     def keys(self) -> Tuple[str, ...]:
+        """The column names (as ``columns``), so that ``dict(trace)`` works."""
         return COLUMNS
 
     def __getattr__(self, name: str) -> Any:

@@ -50,6 +50,7 @@ class SweepResult:
 
     @property
     def columns(self) -> Tuple[str, ...]:
+        """The column names, as finger_sweep's CSV header."""
         return HEADER
 
     def __len__(self) -> int:
@@ -69,6 +70,7 @@ class SweepResult:
         return self._parsed()[name]
 
     def to_dict(self) -> Dict[str, np.ndarray]:
+        """Every column by its header name."""
         return dict(self._parsed())
 
     def csv_text(self) -> str:

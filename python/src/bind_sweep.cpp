@@ -38,7 +38,8 @@ fw::SweepOptions parsedSweep(const std::vector<std::string>& args, PolynomialRef
   return options;
 }
 
-std::vector<std::string> sweepRows(const std::vector<std::string>& args, long first, long count, int threads) {
+std::vector<std::string> sweepRows(const std::vector<std::string>& args, long first, long count,
+                                   int threads) {
   std::vector<std::string> rows;
   translated([&] {
     nb::gil_scoped_release release;

@@ -46,7 +46,11 @@ Argv::Argv(const char* program, const std::vector<std::string>& args) : text_(ar
 }
 
 void bindSimulationError(nb::module_& m) {
-  nb::exception<sim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  nb::exception<sim::SimulationError> error(m, "SimulationError", PyExc_RuntimeError);
+  error.attr("__doc__") =
+      "A run that failed: the integrator gave up (its flag, the time and the state) or the state left "
+      "the divergence bounds; the message is finger_sim's reason (it prints 'simulation failed: ' "
+      "before it).";
   nb::register_exception_translator([](const std::exception_ptr& p, void*) {
     try {
       std::rethrow_exception(p);

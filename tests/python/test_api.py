@@ -51,6 +51,10 @@ def test_stubs_ship_and_parse():
     classes = {n.name for n in tree.body if isinstance(n, ast.ClassDef)}
     assert {"Params", "Model", "ModelF32", "PolynomialReference"} <= classes
     assert {cls.__name__ for cls in fingersmc.CONTROLLERS.values()} <= classes
+    functions = {n.name: ast.get_docstring(n) for n in tree.body if isinstance(n, ast.FunctionDef)}
+    for name in ("run_scenario_args", "write_trace", "sim_option_infos", "sweep_rows", "check_sweep",
+                 "sweep_option_infos"):
+        assert functions.get(name), f"{name}: not in the stubs or without a docstring"
     assert (package / "py.typed").is_file()
 
 
