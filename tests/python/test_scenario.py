@@ -150,7 +150,9 @@ def test_unwritable_trace_raises_oserror(tmp_path):
 
 
 def test_runs_release_the_gil():
-    """A Python thread keeps counting while run_scenario runs in C++."""
+    """A Python thread keeps counting while a run is in C++ (the call itself,
+    without run_scenario's Python around it), at a good part of the rate it
+    counts while the main thread sleeps."""
     count = [0]
     stop = threading.Event()
 
@@ -158,25 +160,26 @@ def test_runs_release_the_gil():
         while not stop.is_set():
             count[0] += 1
 
+    def counted(f):
+        before, start = count[0], time.perf_counter()
+        f()
+        return count[0] - before, time.perf_counter() - start
+
     old = sys.getswitchinterval()
     sys.setswitchinterval(1e-4)
     thread = threading.Thread(target=counter)
     thread.start()
     try:
-        time.sleep(0.05)
-        before = count[0]
-        start = time.perf_counter()
-        fingersmc.run_scenario(integrator="cvode")
-        elapsed = time.perf_counter() - start
-        during = count[0] - before
+        during, elapsed = counted(lambda: fingersmc._core.run_scenario_args(["--dt=0.0002"]))
+        idle, idle_s = counted(lambda: time.sleep(elapsed))
     finally:
         stop.set()
         thread.join()
         sys.setswitchinterval(old)
-    # With the GIL held the counter stands still for the whole run (a few
-    # switch intervals at most); released, it counts all along.
-    assert elapsed > 0.05
-    assert during > 10000, f"{during} counts in {elapsed:.3f} s"
+    # With the GIL held the counter stands still for the whole run (one
+    # switch interval at most); released, it counts all along.
+    rate, idle_rate = during / elapsed, idle / idle_s
+    assert rate > 0.25 * idle_rate, f"{rate:.3g} counts/s during the run, {idle_rate:.3g} while sleeping"
 
 
 def test_example_fig8(source_dir, tmp_path):
