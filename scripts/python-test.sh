@@ -9,19 +9,21 @@
 #
 #   scripts/python-test.sh --source DIR --work DIR --cpp-reference EXE
 #                          --finger-sim EXE --finger-sweep EXE
-#                          [--python PY]... [--build-each]
+#                          [--python PY]... [--build-each] [--cmake-build DIR]
 #
 # Interpreters: the machine's python3 (first on PATH) and Debian's
 # /usr/bin/python3, each once. The wheel built by the first one is reused
 # by an interpreter of the same implementation, ABI (SOABI) and platform,
 # since CPython keeps the extension ABI within a minor version; --build-each
-# builds one per interpreter anyway. Exit status: 0 all passed, 1 a failure,
+# builds one per interpreter anyway. --cmake-build DIR keeps the wheel's
+# CMake tree in DIR across runs (scikit-build-core's build-dir), so that a
+# rerun recompiles only what changed. Exit status: 0 all passed, 1 a failure,
 # 77 (skipped) when an interpreter lacks what scripts/install-deps.sh
 # installs and no test failed.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-source_dir="" work="" cpp_reference="" finger_sim="" finger_sweep="" build_each=0
+source_dir="" work="" cpp_reference="" finger_sim="" finger_sweep="" build_each=0 cmake_build=""
 pythons=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -32,13 +34,14 @@ while [ $# -gt 0 ]; do
     --finger-sweep) finger_sweep="$2"; shift 2 ;;
     --python) pythons+=("$2"); shift 2 ;;
     --build-each) build_each=1; shift ;;
+    --cmake-build) cmake_build="$2"; shift 2 ;;
     *) echo "python-test.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 if [ -z "$source_dir" ] || [ -z "$work" ] || [ -z "$cpp_reference" ] || [ -z "$finger_sim" ] ||
    [ -z "$finger_sweep" ]; then
   echo "usage: python-test.sh --source DIR --work DIR --cpp-reference EXE --finger-sim EXE --finger-sweep EXE" \
-       "[--python PY]... [--build-each]" >&2
+       "[--python PY]... [--build-each] [--cmake-build DIR]" >&2
   exit 2
 fi
 [ ${#pythons[@]} -gt 0 ] || pythons=(python3 /usr/bin/python3)
@@ -69,7 +72,10 @@ for py in "${pythons[@]}"; do
   start=$SECONDS
   if [ -z "${wheels[$abi]:-}" ]; then
     wheel_dir="$work/wheel$name"
-    "$venv/bin/python" -m pip wheel --disable-pip-version-check -q --no-deps -w "$wheel_dir" "$source_dir"
+    settings=()
+    [ -z "$cmake_build" ] || settings=(--config-settings="build-dir=$cmake_build/$name")
+    "$venv/bin/python" -m pip wheel --disable-pip-version-check -q --no-deps "${settings[@]}" -w "$wheel_dir" \
+      "$source_dir"
     wheels[$abi]="$(ls "$wheel_dir"/fingersmc-*.whl)"
     echo "python-test.sh: built ${wheels[$abi]##*/} in $((SECONDS - start)) s"
   else

@@ -22,5 +22,6 @@ add_test(NAME python_package
           --work ${CMAKE_BINARY_DIR}/python-test
           --cpp-reference $<TARGET_FILE:fingersmc_py_reference>
           --finger-sim $<TARGET_FILE:finger_sim>
-          --finger-sweep $<TARGET_FILE:finger_sweep>)
+          --finger-sweep $<TARGET_FILE:finger_sweep>
+          --cmake-build ${CMAKE_BINARY_DIR}/python-wheel-build)
 set_tests_properties(python_package PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 900)
