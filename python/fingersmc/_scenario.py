@@ -12,8 +12,9 @@ from . import _core, _options
 from ._paths import shipped_reference
 
 #: finger_sim's settings that make no sense for a call: where the file and
-#: the summary go (Trace.to_csv writes the file) and the config file.
-EXCLUDED = ("out", "quiet", "config")
+#: the summary go (Trace.to_csv writes the file), the config file, and
+#: keeping a failed run's partial file (a failed run raises SimulationError).
+EXCLUDED = ("out", "quiet", "config", "keep-partial")
 
 COLUMNS: Tuple[str, ...] = tuple(_core.TRACE_HEADER.split(","))
 
@@ -124,9 +125,9 @@ TypeError. A run whose integrator fails or that diverges raises
 fingersmc.SimulationError (a RuntimeError) with finger_sim's reason. The
 default reference is the index_finger_closing.csv shipped in the package.
 Not taken: """
-    + ", ".join(EXCLUDED)
-    + """ (Trace.to_csv writes the file) and the
-processor-in-the-loop options.
+    + ", ".join(_options.keyword(k) for k in EXCLUDED)
+    + """ (Trace.to_csv writes the file; a failed
+run raises) and the processor-in-the-loop options.
 
 Options (from finger_sim's option table):
 """

@@ -191,7 +191,7 @@ byte-identical to ``finger_sweep --runs N --seed S`` whatever the workers
 and the chunks. out= writes the file as finger_sweep would. The workers
 need the fingersmc package and the reference file at the same path.
 Not taken: """
-    + ", ".join(EXCLUDED)
+    + ", ".join(_options.keyword(k) for k in EXCLUDED)
     + """.
 
 Options (from finger_sweep's option table):

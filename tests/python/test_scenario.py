@@ -101,9 +101,11 @@ def test_bad_value_message_equals_finger_sim(key, value, finger_sim, tmp_path):
 
 
 def test_every_option_is_a_keyword():
+    from fingersmc import _scenario
+
     doc = fingersmc.run_scenario.__doc__
     for info in fingersmc._core.sim_option_infos():
-        if info["key"] in ("out", "quiet") or info["key"].startswith("pil"):
+        if info["key"] in _scenario.EXCLUDED or info["key"].startswith("pil"):
             assert f"\n    {_options.keyword(info['key'])} " not in doc
         else:
             assert f"\n    {_options.keyword(info['key'])} " in doc, info["key"]
