@@ -5,6 +5,8 @@
 # tests compare with bit for bit; run_scenario and sweep are compared with
 # the finger_sim and finger_sweep programs of this tree. The test exits 77 (skipped) only when an
 # interpreter lacks what scripts/install-deps.sh installs (venv, headers).
+# The timeout allows for the wheel's build (SUNDIALS plant, both programs'
+# libraries, the module) on a loaded 2-core machine.
 # It builds the package in a nested tree, so nested trees (sanitizer, fuzz)
 # skip it, and its helper with it.
 if(NOT FINGERSMC_NESTED_TESTS)
@@ -24,4 +26,4 @@ add_test(NAME python_package
           --finger-sim $<TARGET_FILE:finger_sim>
           --finger-sweep $<TARGET_FILE:finger_sweep>
           --cmake-build ${CMAKE_BINARY_DIR}/python-wheel-build)
-set_tests_properties(python_package PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(python_package PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 1800)
