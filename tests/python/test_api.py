@@ -26,7 +26,8 @@ def test_every_public_name_has_a_docstring():
             continue
         if not (obj.__doc__ or "").strip():
             missing.append(name)
-        if inspect.isclass(obj):
+        # An exception class's members are BaseException's (args has no docstring).
+        if inspect.isclass(obj) and not issubclass(obj, BaseException):
             for member, value in public_members(obj):
                 if not (getattr(value, "__doc__", None) or "").strip() and not isinstance(value, (str, bool)):
                     missing.append(f"{name}.{member}")
