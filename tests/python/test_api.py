@@ -26,7 +26,8 @@ def test_every_public_name_has_a_docstring():
             continue
         if not (obj.__doc__ or "").strip():
             missing.append(name)
-        if inspect.isclass(obj):
+        # An exception class's members are BaseException's (args has no docstring).
+        if inspect.isclass(obj) and not issubclass(obj, BaseException):
             for member, value in public_members(obj):
                 if not (getattr(value, "__doc__", None) or "").strip() and not isinstance(value, (str, bool)):
                     missing.append(f"{name}.{member}")
@@ -51,6 +52,10 @@ def test_stubs_ship_and_parse():
     classes = {n.name for n in tree.body if isinstance(n, ast.ClassDef)}
     assert {"Params", "Model", "ModelF32", "PolynomialReference"} <= classes
     assert {cls.__name__ for cls in fingersmc.CONTROLLERS.values()} <= classes
+    functions = {n.name: ast.get_docstring(n) for n in tree.body if isinstance(n, ast.FunctionDef)}
+    for name in ("run_scenario_args", "write_trace", "sim_option_infos", "sweep_rows", "check_sweep",
+                 "sweep_option_infos"):
+        assert functions.get(name), f"{name}: not in the stubs or without a docstring"
     assert (package / "py.typed").is_file()
 
 
