@@ -137,7 +137,9 @@ template <class T>
 Option<T> integratorOption() {
   return choiceOption<T>("integrator", integratorChoices(), member(&RunSettings::integrator))
       .group(Group::plant)
-      .summary("Plant integrator: CVODE (the reference path) or ARKODE ERKStep Dormand-Prince (fast)")
+      .summary(
+          "Plant integrator: CVODE (the reference path) or Dormand-Prince ERK, adaptive (ARKODE ERKStep) or "
+          "with --erk-steps N fixed steps (fingersmc's own loop: the fast path)")
       .fields({"plant.integrator"});
 }
 
