@@ -28,61 +28,136 @@ inline To laneCast(const From& from) noexcept {
   return to;
 }
 
+/// A constant in every lane of V (V = the scalar itself, or a GCC vector
+/// of 2 or 4 of them).
+template <class V, class S>
+constexpr V splat(S c) noexcept {
+  if constexpr (sizeof(V) == sizeof(S)) {
+    return c;
+  } else if constexpr (sizeof(V) == 2 * sizeof(S)) {
+    return V{c, c};
+  } else {
+    static_assert(sizeof(V) == 4 * sizeof(S), "1, 2 or 4 lanes");
+    return V{c, c, c, c};
+  }
+}
+
+/// The address of a kernel's constant table, for V = a scalar as is (the
+/// compiler folds the constants into the code as literals), for V = a
+/// vector hidden from the optimizer: GCC 12 turns a vector constant whose
+/// lanes are equal into a scalar load and a shuffle at every use (two
+/// instructions, a quarter of a lane kernel), while from a table it
+/// can only load the vector, one instruction or a memory operand.
+template <class V, class Table>
+inline const Table* laneConstants(const Table* table) noexcept {
+  if constexpr (!std::is_arithmetic_v<V>) __asm__("" : "+r"(table));
+  return table;
+}
+
+/// The constants of sinCosKernel64(), each in every lane of V.
+template <class V, class U>
+struct SinCos64Constants {
+  V shift, two_over_pi, pio2_1, pio2_2,
+      pio2_3;                // 1.5 * 2^52 (rounds to an integer), 2/pi, pi/2 in three parts
+  V s1, s2, s3, s4, s5, s6;  // fdlibm __kernel_sin
+  V c1, c2, c3, c4, c5, c6;  // fdlibm __kernel_cos
+  V half, one;
+  U bit0, bit1;
+};
+template <class V, class U>
+inline constexpr SinCos64Constants<V, U> kSinCos64{splat<V>(6755399441055744.0),
+                                                   splat<V>(0.63661977236758134308),
+                                                   splat<V>(1.57079632673412561417e+00),
+                                                   splat<V>(6.07710050630396597660e-11),
+                                                   splat<V>(2.02226624879595063154e-21),
+                                                   splat<V>(-1.66666666666666324348e-01),
+                                                   splat<V>(8.33333333332248946124e-03),
+                                                   splat<V>(-1.98412698298579493134e-04),
+                                                   splat<V>(2.75573137070700676789e-06),
+                                                   splat<V>(-2.50507602534068634195e-08),
+                                                   splat<V>(1.58969099521155010221e-10),
+                                                   splat<V>(4.16666666666666019037e-02),
+                                                   splat<V>(-1.38888888888741095749e-03),
+                                                   splat<V>(2.48015872894767294178e-05),
+                                                   splat<V>(-2.75573143513906633035e-07),
+                                                   splat<V>(2.08757232129817482790e-09),
+                                                   splat<V>(-1.13596475577881948265e-11),
+                                                   splat<V>(0.5),
+                                                   splat<V>(1.0),
+                                                   splat<U>(std::uint64_t(1)),
+                                                   splat<U>(std::uint64_t(2))};
+
 /// The double kernel of sinCos(), for V = double (U = std::uint64_t) or a
 /// vector of doubles (U = a vector of std::uint64_t of the same lanes): one
 /// text for both, so that a lane computes exactly what the scalar does.
 /// Every |x| must be <= kSinCosKernelBound.
 template <class V, class U>
 inline void sinCosKernel64(V x, V& s, V& c) noexcept {
-  constexpr double kShift = 6755399441055744.0;     // 1.5 * 2^52: rounds to an integer
-  const V t = x * 0.63661977236758134308 + kShift;  // 2/pi
-  const V k = t - kShift;
-  const U q = laneCast<U>(t);  // k mod 4 in the low bits of t
-  const V r = ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11) -
-              k * 2.02226624879595063154e-21;
+  const SinCos64Constants<V, U>& k = *laneConstants<V>(&kSinCos64<V, U>);
+  const V t = x * k.two_over_pi + k.shift;
+  const V n = t - k.shift;
+  const U q = laneCast<U>(t);  // n mod 4 in the low bits of t
+  const V r = ((x - n * k.pio2_1) - n * k.pio2_2) - n * k.pio2_3;
   const V z = r * r;
-  const V sp = r + z * r *
-                       (-1.66666666666666324348e-01 +
-                        z * (8.33333333332248946124e-03 +
-                             z * (-1.98412698298579493134e-04 +
-                                  z * (2.75573137070700676789e-06 +
-                                       z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const V sp = r + z * r * (k.s1 + z * (k.s2 + z * (k.s3 + z * (k.s4 + z * (k.s5 + z * k.s6)))));
   const V z2 = z * z;
-  const V cr =
-      z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05)) +
-      z2 * z2 *
-          (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
-  const V hz = 0.5 * z;
-  const V w = 1.0 - hz;
-  const V cp = w + (((1.0 - w) - hz) + z * cr);  // fdlibm: 1 - z/2 without losing its low bits
+  const V cr = z * (k.c1 + z * (k.c2 + z * k.c3)) + z2 * z2 * (k.c4 + z * (k.c5 + z * k.c6));
+  const V hz = k.half * z;
+  const V w = k.one - hz;
+  const V cp = w + (((k.one - w) - hz) + z * cr);  // fdlibm: 1 - z/2 without losing its low bits
   const U bs = laneCast<U>(sp);
   const U bc = laneCast<U>(cp);
-  const U odd = std::uint64_t(0) - (q & 1u);                              // quadrants 1, 3 swap sin and cos
-  const U bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 62);         // sign: quadrants 2, 3
-  const U bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 62);  // sign: quadrants 1, 2
+  const U odd = U{} - (q & k.bit0);                                    // quadrants 1, 3 swap sin and cos
+  const U bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & k.bit1) << 62);  // sign: quadrants 2, 3
+  const U bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + k.bit0) & k.bit1) << 62);  // sign: quadrants 1, 2
   s = laneCast<V>(bs_out);
   c = laneCast<V>(bc_out);
 }
+
+/// The constants of sinCosKernel32(), each in every lane of V.
+template <class V, class U>
+struct SinCos32Constants {
+  V shift, two_over_pi, pio2_1, pio2_2, pio2_3, pio2_4;  // 1.5 * 2^23, 2/pi, pi/2 in four parts
+  V s1, s2, s3;                                          // Cephes sinf
+  V c1, c2, c3;                                          // Cephes cosf
+  V half, one;
+  U bit0, bit1;
+};
+template <class V, class U>
+inline constexpr SinCos32Constants<V, U> kSinCos32{splat<V>(12582912.0f),
+                                                   splat<V>(0.636619772f),
+                                                   splat<V>(1.5703125f),
+                                                   splat<V>(4.837512969970703125e-4f),
+                                                   splat<V>(7.549533620476722717e-8f),
+                                                   splat<V>(2.5633440682570896e-12f),
+                                                   splat<V>(-1.6666654611e-1f),
+                                                   splat<V>(8.3321608736e-3f),
+                                                   splat<V>(-1.9515295891e-4f),
+                                                   splat<V>(4.166664568298827e-2f),
+                                                   splat<V>(-1.388731625493765e-3f),
+                                                   splat<V>(2.443315711809948e-5f),
+                                                   splat<V>(0.5f),
+                                                   splat<V>(1.0f),
+                                                   splat<U>(std::uint32_t(1)),
+                                                   splat<U>(std::uint32_t(2))};
 
 /// The float kernel of sinCos(), for V = float (U = std::uint32_t) or a
 /// vector of floats, as sinCosKernel64.
 template <class V, class U>
 inline void sinCosKernel32(V x, V& s, V& c) noexcept {
-  constexpr float kShift = 12582912.0f;  // 1.5 * 2^23
-  const V t = x * 0.636619772f + kShift;
-  const V k = t - kShift;
+  const SinCos32Constants<V, U>& k = *laneConstants<V>(&kSinCos32<V, U>);
+  const V t = x * k.two_over_pi + k.shift;
+  const V n = t - k.shift;
   const U q = laneCast<U>(t);
-  const V r = (((x - k * 1.5703125f) - k * 4.837512969970703125e-4f) - k * 7.549533620476722717e-8f) -
-              k * 2.5633440682570896e-12f;
+  const V r = (((x - n * k.pio2_1) - n * k.pio2_2) - n * k.pio2_3) - n * k.pio2_4;
   const V z = r * r;
-  const V sp = r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
-  const V cp = (1.0f - 0.5f * z) +
-               z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+  const V sp = r + r * z * (k.s1 + z * (k.s2 + z * k.s3));
+  const V cp = (k.one - k.half * z) + z * z * (k.c1 + z * (k.c2 + z * k.c3));
   const U bs = laneCast<U>(sp);
   const U bc = laneCast<U>(cp);
-  const U odd = 0u - (q & 1u);
-  const U bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & 2u) << 30);
-  const U bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + 1u) & 2u) << 30);
+  const U odd = U{} - (q & k.bit0);
+  const U bs_out = ((bs & ~odd) | (bc & odd)) ^ ((q & k.bit1) << 30);
+  const U bc_out = ((bc & ~odd) | (bs & odd)) ^ (((q + k.bit0) & k.bit1) << 30);
   s = laneCast<V>(bs_out);
   c = laneCast<V>(bc_out);
 }
