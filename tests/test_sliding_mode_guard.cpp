@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -188,4 +189,96 @@ TEST_CASE("output limits clamp the torque and report clipped") {
   r.theta = th0;
   (void)free_c.step(x, r);
   CHECK(free_c.status() == Status::ok);
+}
+
+namespace {
+
+// What step() computes, written with the Eigen expressions of eqs. (5),
+// (15), (16) and the guard's checks: the reference that step()'s SIMD-lane
+// code (joint_lanes.hpp) must equal bit for bit.
+template <class S>
+struct EigenStep {
+  using V = JointVector<S>;
+  V u_eq_hat, u;
+  bool fault = false;
+  Status status = Status::ok;
+
+  void step(const typename SlidingModeController<S>::Options& o, const Model<S>& model, S pole,
+            const JointState<S>& x, const ReferenceSample<S>& r) {
+    const bool plausible = (x.theta.cwiseAbs().array() <= o.safety.max_abs_angle_rad).all() &&
+                           (x.omega.cwiseAbs().array() <= o.safety.max_abs_rate_rad_s).all() &&
+                           r.theta.allFinite() && r.omega.allFinite() && r.alpha.allFinite();
+    fault = !plausible;
+    if (fault) return;
+    const V sigma = o.lambda_per_s.cwiseProduct(r.theta - x.theta) + (r.omega - x.omega);
+    const V eq = pole * u_eq_hat + (S(1) - pole) * u;
+    V v = eq + massMatrix(model, RelativeTrig<S>(x.theta)) * o.gamma_per_s.cwiseProduct(sigma);
+    if (!v.allFinite()) {
+      fault = true;
+      return;
+    }
+    const V lim = o.safety.max_abs_torque_Nm;
+    const V clamped = v.cwiseMin(lim).cwiseMax(-lim);
+    status = (clamped.array() != v.array()).any() ? Status::clipped : Status::ok;
+    u_eq_hat = eq;
+    u = clamped;
+  }
+};
+
+template <class S>
+bool sameBits(const JointVector<S>& a, const JointVector<S>& b) {
+  for (int i = 0; i < 3; ++i)
+    if (!(a(i) == b(i) && std::signbit(a(i)) == std::signbit(b(i)))) return false;
+  return true;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("step() equals the Eigen expressions of eqs. (5), (15), (16) and the guard bit for bit",
+                   "", float, double) {
+  using S = TestType;
+  using V = JointVector<S>;
+  typename SlidingModeController<S>::Options o;
+  o.safety.max_abs_torque_Nm = V(S(8e-3), S(2e-3), S(4e-4));  // active on part of the samples
+  SlidingModeController<S> c(o);
+  const V th0(S(0.3), S(0.5), S(0.4));
+  c.reset(th0);
+  EigenStep<S> e{c.uEqHat(), c.u()};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-0.3, 1.7), rate(-10.0, 10.0), near(-1.0, 1.0), pick(0.0, 1.0);
+  const S bad[] = {std::numeric_limits<S>::quiet_NaN(),
+                   std::numeric_limits<S>::infinity(),
+                   -std::numeric_limits<S>::infinity(),
+                   S(7),
+                   S(-2000),
+                   S(0)};
+  int clipped = 0, faults = 0;
+  for (int k = 0; k < 20000; ++k) {
+    JointState<S> x;
+    ReferenceSample<S> r;
+    for (int i = 0; i < 3; ++i) {
+      x.theta(i) = static_cast<S>(angle(rng));
+      x.omega(i) = static_cast<S>(rate(rng));
+      r.theta(i) = x.theta(i) + static_cast<S>(0.05 * near(rng));
+      r.omega(i) = x.omega(i) + static_cast<S>(0.5 * near(rng));
+      r.alpha(i) = static_cast<S>(50.0 * near(rng));
+    }
+    if (pick(rng) < 0.1) {  // one bad value in one of the fifteen inputs
+      S* fields[] = {x.theta.data(), x.omega.data(), r.theta.data(), r.omega.data(), r.alpha.data()};
+      fields[std::size_t(pick(rng) * 5)][std::size_t(pick(rng) * 3)] = bad[std::size_t(pick(rng) * 6)];
+    }
+    const V u = c.step(x, r);
+    e.step(o, c.model(), c.filterPole(), x, r);
+    REQUIRE(c.fault() == e.fault);
+    faults += e.fault;
+    if (e.fault) continue;
+    REQUIRE(c.status() == e.status);
+    clipped += e.status == Status::clipped;
+    REQUIRE(sameBits(u, e.u));
+    REQUIRE(sameBits(c.uEqHat(), e.u_eq_hat));
+  }
+  // Both branches of the guard and of the clamp were taken.
+  CHECK(faults > 500);
+  CHECK(clipped > 500);
+  CHECK(clipped < 19000);
 }

@@ -193,7 +193,7 @@ class ControllerBase {
     }
     ControlProposal<Scalar> p;
     derived().propose(x, ref, t, p);
-    if (!p.u.allFinite()) {
+    if (!detail::allFinite(p.u)) {
       fail(Status::non_finite);
       return;
     }

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fingersmc/constants.hpp"
+#include "fingersmc/joint_lanes.hpp"
 #include "fingersmc/status.hpp"
 #include "fingersmc/types.hpp"
 
@@ -42,6 +43,20 @@ namespace detail {
 template <class Scalar>
 inline bool plausible(const SafetyLimits<Scalar>& s, const JointState<Scalar>& x,
                       const ReferenceSample<Scalar>& r) noexcept {
+#if defined(FINGERSMC_SIMD_TRIG)
+  if constexpr (std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>) {
+    // The fifteen comparisons on lanes, one mask (|v| <= the largest finite
+    // value: finite). NaN fails every comparison.
+    using L = JointLanes<Scalar>;
+    const L finite = L::constant(std::numeric_limits<Scalar>::max());
+    const unsigned ok = notAbove(absLanes(L::load(x.theta)), L::constant(s.max_abs_angle_rad)) &
+                        notAbove(absLanes(L::load(x.omega)), L::constant(s.max_abs_rate_rad_s)) &
+                        notAbove(absLanes(L::load(r.theta)), finite) &
+                        notAbove(absLanes(L::load(r.omega)), finite) &
+                        notAbove(absLanes(L::load(r.alpha)), finite);
+    return ok == kAllJoints;
+  }
+#endif
   // The comparisons are false for NaN, so NaN fails every one of them.
   const bool state_ok = (x.theta.cwiseAbs().array() <= s.max_abs_angle_rad).all() &&
                         (x.omega.cwiseAbs().array() <= s.max_abs_rate_rad_s).all();
@@ -52,10 +67,29 @@ inline bool plausible(const SafetyLimits<Scalar>& s, const JointState<Scalar>& x
 /// Clamps u to the torque limits; returns clipped when one was active.
 template <class Scalar>
 inline Status clampTorque(const SafetyLimits<Scalar>& s, JointVector<Scalar>& u) noexcept {
+#if defined(FINGERSMC_SIMD_TRIG)
+  if constexpr (std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>) {
+    unsigned changed = 0;
+    clampLanes(JointLanes<Scalar>::load(u), JointLanes<Scalar>::load(s.max_abs_torque_Nm), changed).store(u);
+    return changed != 0 ? Status::clipped : Status::ok;
+  }
+#endif
   const JointVector<Scalar> clamped = u.cwiseMin(s.max_abs_torque_Nm).cwiseMax(-s.max_abs_torque_Nm);
   const bool active = (clamped.array() != u.array()).any();
   u = clamped;
   return active ? Status::clipped : Status::ok;
+}
+
+/// True when every joint of u is finite.
+template <class Scalar>
+inline bool allFinite(const JointVector<Scalar>& u) noexcept {
+#if defined(FINGERSMC_SIMD_TRIG)
+  if constexpr (std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>) {
+    using L = JointLanes<Scalar>;
+    return notAbove(absLanes(L::load(u)), L::constant(std::numeric_limits<Scalar>::max())) == kAllJoints;
+  }
+#endif
+  return u.allFinite();
 }
 }  // namespace detail
 

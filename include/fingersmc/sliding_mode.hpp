@@ -86,10 +86,38 @@ class SlidingModeController
   void propose(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref, const StepTrig& t,
                ControlProposal<Scalar>& p) const noexcept {
     const Options& o = this->options_;
+#if defined(FINGERSMC_SIMD_TRIG)
+    if constexpr (detail::kJointLanes<Scalar>) {
+      proposeOnLanes(x, ref, massMatrix(this->model_, t), p);
+      return;
+    }
+#endif
     p.sigma = o.lambda_per_s.cwiseProduct(ref.theta - x.theta) + (ref.omega - x.omega);    // eq. (5)
     p.u_eq_hat = filterStep(pole_, this->u_eq_hat_, this->u_);                             // eq. (15), spec 5
     p.u = p.u_eq_hat + massMatrix(this->model_, t) * o.gamma_per_s.cwiseProduct(p.sigma);  // eq. (16)
   }
+
+#if defined(FINGERSMC_SIMD_TRIG)
+  // propose() on SIMD lanes (joint_lanes.hpp): the same operations in the
+  // same order as the Eigen expressions above, one instruction per joint
+  // triple instead of three.
+  void proposeOnLanes(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                      const JointMatrix<Scalar>& M, ControlProposal<Scalar>& p) const noexcept {
+    using L = detail::JointLanes<Scalar>;
+    const Options& o = this->options_;
+    const L sigma = L::load(o.lambda_per_s) * (L::load(ref.theta) - L::load(x.theta)) +
+                    (L::load(ref.omega) - L::load(x.omega));  // eq. (5)
+    const L u_eq_hat = L::constant(pole_) * L::load(this->u_eq_hat_) +
+                       L::constant(Scalar(1) - pole_) * L::load(this->u_);  // eq. (15)
+    const L v = L::load(o.gamma_per_s) * sigma;
+    const L col0 = L::load(M.col(0)), col1 = L::load(M.col(1)), col2 = L::load(M.col(2));
+    const L u = u_eq_hat + productRowSum(col0 * v.template broadcast<0>(), col1 * v.template broadcast<1>(),
+                                         col2 * v.template broadcast<2>());  // eq. (16)
+    sigma.store(p.sigma);
+    u_eq_hat.store(p.u_eq_hat);
+    u.store(p.u);
+  }
+#endif
 
   // No accept(): the filter's state is u_eq_hat_ and u_ themselves.
 
