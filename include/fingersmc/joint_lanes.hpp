@@ -18,7 +18,7 @@
 namespace fingersmc::detail {
 
 #if defined(FINGERSMC_SIMD_TRIG)
-/// The mask of notAbove() when every joint passes.
+/// notAbove(...).bits() when every joint passes.
 inline constexpr unsigned kAllJoints = 7u;
 
 /// Three floats into lanes 0..2, lane 3 zero: on SSE2 an 8-byte and a
@@ -88,7 +88,14 @@ struct JointLanes<S, std::enable_if_t<std::is_same_v<S, float>>> {
   friend JointLanes productRowSum(JointLanes a0, JointLanes a1, JointLanes a2) noexcept {
     return {a0.v + (a1.v + a2.v)};
   }
-  friend unsigned notAbove(JointLanes a, JointLanes b) noexcept { return mask(a.v <= b.v); }
+  /// A comparison's lanes; & combines them on the lanes, bits() gives
+  /// bit i for joint i (one movmskps).
+  struct Mask {
+    Uint32x4 m;
+    friend Mask operator&(Mask a, Mask b) noexcept { return {a.m & b.m}; }
+    unsigned bits() const noexcept { return mask(m); }
+  };
+  friend Mask notAbove(JointLanes a, JointLanes b) noexcept { return {laneCast<Uint32x4>(a.v <= b.v)}; }
   friend JointLanes clampLanes(JointLanes a, JointLanes m, unsigned& changed) noexcept {
     const Float4 neg = -m.v;
     const Float4 lo = m.v < a.v ? m.v : a.v;
@@ -139,7 +146,16 @@ struct JointLanes<S, std::enable_if_t<std::is_same_v<S, double>>> {
   friend JointLanes productRowSum(JointLanes a0, JointLanes a1, JointLanes a2) noexcept {
     return {(a0.lo + a1.lo) + a2.lo, a0.hi + (a1.hi + a2.hi)};
   }
-  friend unsigned notAbove(JointLanes a, JointLanes b) noexcept { return mask(a.lo <= b.lo, a.hi <= b.hi); }
+  /// A comparison's lanes; & combines them on the lanes, bits() gives
+  /// bit i for joint i (two movmskpd).
+  struct Mask {
+    Uint64x2 lo, hi;
+    friend Mask operator&(Mask a, Mask b) noexcept { return {a.lo & b.lo, a.hi & b.hi}; }
+    unsigned bits() const noexcept { return mask(lo, hi); }
+  };
+  friend Mask notAbove(JointLanes a, JointLanes b) noexcept {
+    return {laneCast<Uint64x2>(a.lo <= b.lo), laneCast<Uint64x2>(a.hi <= b.hi)};
+  }
   friend JointLanes clampLanes(JointLanes a, JointLanes m, unsigned& changed) noexcept {
     const Double2 neg_lo = -m.lo, neg_hi = -m.hi;
     const Double2 lo_lo = m.lo < a.lo ? m.lo : a.lo, lo_hi = m.hi < a.hi ? m.hi : a.hi;

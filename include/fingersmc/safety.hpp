@@ -49,12 +49,12 @@ inline bool plausible(const SafetyLimits<Scalar>& s, const JointState<Scalar>& x
     // value: finite). NaN fails every comparison.
     using L = JointLanes<Scalar>;
     const L finite = L::constant(std::numeric_limits<Scalar>::max());
-    const unsigned ok = notAbove(absLanes(L::load(x.theta)), L::constant(s.max_abs_angle_rad)) &
-                        notAbove(absLanes(L::load(x.omega)), L::constant(s.max_abs_rate_rad_s)) &
-                        notAbove(absLanes(L::load(r.theta)), finite) &
-                        notAbove(absLanes(L::load(r.omega)), finite) &
-                        notAbove(absLanes(L::load(r.alpha)), finite);
-    return ok == kAllJoints;
+    const auto ok = notAbove(absLanes(L::load(x.theta)), L::constant(s.max_abs_angle_rad)) &
+                    notAbove(absLanes(L::load(x.omega)), L::constant(s.max_abs_rate_rad_s)) &
+                    notAbove(absLanes(L::load(r.theta)), finite) &
+                    notAbove(absLanes(L::load(r.omega)), finite) &
+                    notAbove(absLanes(L::load(r.alpha)), finite);
+    return ok.bits() == kAllJoints;
   }
 #endif
   // The comparisons are false for NaN, so NaN fails every one of them.
@@ -86,7 +86,8 @@ inline bool allFinite(const JointVector<Scalar>& u) noexcept {
 #if defined(FINGERSMC_SIMD_TRIG)
   if constexpr (std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>) {
     using L = JointLanes<Scalar>;
-    return notAbove(absLanes(L::load(u)), L::constant(std::numeric_limits<Scalar>::max())) == kAllJoints;
+    return notAbove(absLanes(L::load(u)), L::constant(std::numeric_limits<Scalar>::max())).bits() ==
+           kAllJoints;
   }
 #endif
   return u.allFinite();
