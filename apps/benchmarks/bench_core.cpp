@@ -7,11 +7,18 @@
 // (input_pool.hpp) and passes its result to benchmark::DoNotOptimize, so
 // the compiler can neither fold the input nor drop the work. Run with
 //   fingersmc_bench_core --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
-// and quote the medians (docs/performance.md).
+// and quote the medians (docs/performance.md). With --calls=NAME (no
+// benchmark runs) it calls one hot function 100,000 times through an
+// out-of-line wrapper instead, for an instruction count under
+//   valgrind --tool=callgrind fingersmc_bench_core --calls=step/float
+// (the wrapper's inclusive count / 100,000; docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <cstring>
+#include <string>
 #include <vector>
 
 #include "bench_context.hpp"
@@ -242,10 +249,74 @@ BENCHMARK_TEMPLATE(BM_controllerStepWithForces, float);
 BENCHMARK_TEMPLATE(BM_referenceEvaluate, double);
 BENCHMARK_TEMPLATE(BM_referenceEvaluate, float);
 
+// --calls=NAME: one function behind an out-of-line wrapper (callOnce*), so
+// that callgrind attributes its instructions and counts its calls.
+constexpr long kCalls = 100000;
+
+template <class Scalar>
+__attribute__((noinline)) JointVector<Scalar> callOnceStep(SlidingModeController<Scalar>& c,
+                                                           const InputSample<Scalar>& s) {
+  return c.step(s.state, s.ref);
+}
+
+template <class Scalar>
+__attribute__((noinline)) JointVector<Scalar> callOnceForwardDynamics(const Model<Scalar>& m,
+                                                                      const InputSample<Scalar>& s) {
+  return forwardDynamics(m, s.state.theta, s.state.omega, s.u_Nm);
+}
+
+template <class Scalar>
+__attribute__((noinline)) Trig<Scalar> callOnceTrig(const InputSample<Scalar>& s) {
+  return Trig<Scalar>(s.state.theta);
+}
+
+template <class Scalar>
+bool runCalls(const char* what) {
+  const auto pool = makeInputPool<Scalar>();
+  SlidingModeController<Scalar> c;
+  c.reset(pool[0].state.theta);
+  const Model<Scalar> m;
+  Scalar sum = 0;
+  for (long i = 0; i < kCalls; ++i) {
+    const InputSample<Scalar>& s = pool[static_cast<std::size_t>(i) & kPoolMask];
+    if (std::strcmp(what, "step") == 0) {
+      sum += callOnceStep(c, s)(0);
+    } else if (std::strcmp(what, "forwardDynamics") == 0) {
+      sum += callOnceForwardDynamics(m, s)(0);
+    } else if (std::strcmp(what, "trig") == 0) {
+      sum += callOnceTrig(s).s123;
+    } else {
+      return false;
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  return c.faultCount() == 0;
+}
+
+/// Runs --calls=NAME/TYPE (NAME step, forwardDynamics or trig; TYPE
+/// double or float); false for another name or a controller fault.
+bool runCalls(const char* arg) {
+  const char* slash = std::strchr(arg, '/');
+  if (slash == nullptr) return false;
+  const std::string name(arg, slash);
+  if (std::strcmp(slash + 1, "double") == 0) return runCalls<double>(name.c_str());
+  if (std::strcmp(slash + 1, "float") == 0) return runCalls<float>(name.c_str());
+  return false;
+}
+
 }  // namespace
 }  // namespace fingersmc::bench
 
 int main(int argc, char** argv) {
+  constexpr const char* kCallsFlag = "--calls=";
+  if (argc == 2 && std::strncmp(argv[1], kCallsFlag, std::strlen(kCallsFlag)) == 0) {
+    if (fingersmc::bench::runCalls(argv[1] + std::strlen(kCallsFlag))) return 0;
+    std::fprintf(
+        stderr,
+        "fingersmc_bench_core: --calls=%s: expected step, forwardDynamics or trig, /double or /float\n",
+        argv[1] + std::strlen(kCallsFlag));
+    return 2;
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   if (!fingersmc::bench::sinCosKernelAgrees()) return 1;

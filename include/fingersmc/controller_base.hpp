@@ -177,9 +177,14 @@ class ControllerBase {
     status_ = why;
   }
 
+  // Inlined into both step()s where the build has SIMD lanes: called from
+  // two places, GCC keeps it out of line, and the Trig then goes through
+  // memory (about 35 instructions more per step on x86-64, callgrind,
+  // docs/performance.md). Builds without lanes (the Cortex-M4F) keep the
+  // compiler's choice and their code size.
   template <class StepTrig>
-  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                    const StepTrig& t) noexcept {
+  FINGERSMC_LANES_INLINE void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                                           const StepTrig& t) noexcept {
     if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
     ++tick_;
     if (!valid_) {

@@ -15,6 +15,14 @@
 #include <emmintrin.h>
 #endif
 
+/// Forces a hot function inline where the build has SIMD lanes (GCC,
+/// Clang); elsewhere the compiler decides.
+#if defined(FINGERSMC_SIMD_TRIG)
+#define FINGERSMC_LANES_INLINE inline __attribute__((always_inline))
+#else
+#define FINGERSMC_LANES_INLINE inline
+#endif
+
 namespace fingersmc::detail {
 
 #if defined(FINGERSMC_SIMD_TRIG)
