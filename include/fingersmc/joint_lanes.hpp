@@ -41,17 +41,17 @@ inline Float4 loadFloat3(const float* p) noexcept {
 #endif
 }
 
-/// True when JointLanes<S> exists and productRowSum() is the order of this
-/// build's Eigen: packets of four floats (SSE, NEON) or none, and of two
-/// doubles (SSE2, NEON on AArch64). Other packet sizes (AVX) keep the Eigen
-/// code.
+/// True where the sliding-mode law runs on JointLanes<S>: float, with
+/// packets of four floats (SSE, NEON) or none, where productRowSum() is
+/// the order of this build's Eigen. Other packet sizes (AVX) keep the
+/// Eigen code, and so does double: its lane version was bit-identical in
+/// the tests but, at -O3, GCC 12 dropped a caller's stores to a copied
+/// input sample ahead of it (found by the replay tool's host double run),
+/// so it was taken out.
 template <class S>
-inline constexpr bool kJointLanes = (std::is_same_v<S, float> &&
-                                     (Eigen::internal::packet_traits<float>::size == 4 ||
-                                      !Eigen::internal::packet_traits<float>::Vectorizable)) ||
-                                    (std::is_same_v<S, double> &&
-                                     Eigen::internal::packet_traits<double>::Vectorizable &&
-                                     Eigen::internal::packet_traits<double>::size == 2);
+inline constexpr bool kJointLanes = std::is_same_v<S, float> &&
+                                    (Eigen::internal::packet_traits<float>::size == 4 ||
+                                     !Eigen::internal::packet_traits<float>::Vectorizable);
 
 /// All bits but the sign (|x| by a bitwise and), from a table
 /// (laneConstants(), trig.hpp).
@@ -137,7 +137,8 @@ struct JointLanes<S, std::enable_if_t<std::is_same_v<S, double>>> {
   }
   static JointLanes constant(double c) noexcept { return {Double2{c, c}, Double2{c, c}}; }
   void store(JointVector<double>& x) const noexcept {
-    std::memcpy(x.data(), &lo, 2 * sizeof(double));
+    x(0) = lo[0];
+    x(1) = lo[1];
     x(2) = hi[0];
   }
   template <int j>
@@ -148,12 +149,6 @@ struct JointLanes<S, std::enable_if_t<std::is_same_v<S, double>>> {
   friend JointLanes operator+(JointLanes a, JointLanes b) noexcept { return {a.lo + b.lo, a.hi + b.hi}; }
   friend JointLanes operator-(JointLanes a, JointLanes b) noexcept { return {a.lo - b.lo, a.hi - b.hi}; }
   friend JointLanes operator*(JointLanes a, JointLanes b) noexcept { return {a.lo * b.lo, a.hi * b.hi}; }
-  /// a0 + a1 + a2 in the order Eigen sums a row of a 3x3 double
-  /// matrix-vector product with two-double packets: rows 0 and 1 as one
-  /// packet, left to right; row 2 by its scalar redux, a0 + (a1 + a2).
-  friend JointLanes productRowSum(JointLanes a0, JointLanes a1, JointLanes a2) noexcept {
-    return {(a0.lo + a1.lo) + a2.lo, a0.hi + (a1.hi + a2.hi)};
-  }
   /// A comparison's lanes; & combines them on the lanes, bits() gives
   /// bit i for joint i (two movmskpd).
   struct Mask {
@@ -177,11 +172,10 @@ struct JointLanes<S, std::enable_if_t<std::is_same_v<S, double>>> {
   }
 
  private:
-  static Double2 loadLanes2(const double* p) noexcept {
-    Double2 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
+  // Element by element: a memcpy from the vector's storage here was
+  // mis-optimized by GCC 12's scalar replacement of aggregates at -O3 (a
+  // caller's stores to a local JointState were lost).
+  static Double2 loadLanes2(const double* p) noexcept { return Double2{p[0], p[1]}; }
   template <class M>
   static unsigned mask(M a, M b) noexcept {
 #if defined(__SSE2__)

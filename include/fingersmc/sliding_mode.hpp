@@ -88,7 +88,7 @@ class SlidingModeController
     const Options& o = this->options_;
 #if defined(FINGERSMC_SIMD_TRIG)
     if constexpr (detail::kJointLanes<Scalar>) {
-      proposeOnLanes(x, ref, massMatrix(this->model_, t), p);
+      proposeOnLanes<detail::JointLanes<Scalar>>(x, ref, massMatrix(this->model_, t), p);
       return;
     }
 #endif
@@ -101,9 +101,11 @@ class SlidingModeController
   // propose() on SIMD lanes (joint_lanes.hpp): the same operations in the
   // same order as the Eigen expressions above, one instruction per joint
   // triple instead of three.
+  // A member template, so that an explicit instantiation of the class for
+  // double does not instantiate it.
+  template <class L>
   void proposeOnLanes(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
                       const JointMatrix<Scalar>& M, ControlProposal<Scalar>& p) const noexcept {
-    using L = detail::JointLanes<Scalar>;
     const Options& o = this->options_;
     const L sigma = L::load(o.lambda_per_s) * (L::load(ref.theta) - L::load(x.theta)) +
                     (L::load(ref.omega) - L::load(x.omega));  // eq. (5)
