@@ -26,7 +26,6 @@
 #include "fingersmc/io/reference_csv.hpp"
 #include "fingersmc/io/reference_fit.hpp"
 #include "fingersmc/sim/simulation_error.hpp"
-#include "library_refusal.hpp"
 #include "sweep_csv.hpp"
 #include "sweep_identity.hpp"
 #include "sweep_interrupt.hpp"
