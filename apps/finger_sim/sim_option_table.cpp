@@ -45,9 +45,11 @@ void addControllerRows(cli::OptionTable<CliOptions>& t) {
 
 const cli::ChoiceTable<fingersmc::sim::ControllerScalar>& scalarChoices() {
   using fingersmc::sim::ControllerScalar;
-  static const cli::ChoiceTable<ControllerScalar> table = {
-      {fingersmc::sim::toString(ControllerScalar::float64), ControllerScalar::float64},
-      {fingersmc::sim::toString(ControllerScalar::float32), ControllerScalar::float32}};
+  static const cli::ChoiceTable<ControllerScalar> table = [] {
+    cli::ChoiceTable<ControllerScalar> t;
+    for (const auto& e : fingersmc::sim::kControllerScalarNames) t.push_back({e.name, e.value});
+    return t;
+  }();
   return table;
 }
 

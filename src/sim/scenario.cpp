@@ -26,12 +26,8 @@ const char* controllerName(const ControllerOptions& o) noexcept {
 }
 
 const char* toString(ControllerScalar s) noexcept {
-  switch (s) {
-    case ControllerScalar::float64:
-      return "double";
-    case ControllerScalar::float32:
-      return "float";
-  }
+  for (const NamedValue<ControllerScalar>& e : kControllerScalarNames)
+    if (e.value == s) return e.name;
   return "unknown";
 }
 

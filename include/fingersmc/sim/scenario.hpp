@@ -4,6 +4,7 @@
 // the trace and tracking summary of the run. Host only.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -49,7 +50,14 @@ enum class ControllerScalar : std::uint8_t {
             ///< reference are rounded to float at every sample, the outputs widened back
 };
 
-/// "double" / "float", the command line's spelling.
+/// The names of ControllerScalar, the command line's spelling (a table in
+/// the header, like plant.hpp's, so that option tables need no simulator).
+inline constexpr std::array<NamedValue<ControllerScalar>, 2> kControllerScalarNames{{
+    {ControllerScalar::float64, "double"},
+    {ControllerScalar::float32, "float"},
+}};
+
+/// "double" / "float" (kControllerScalarNames).
 const char* toString(ControllerScalar s) noexcept;
 
 /// One closed-loop run.
