@@ -106,7 +106,7 @@ if(TARGET fingersmc_pil_loop AND FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITI
     --qemu ${_pil_exact} --inject flip-bit --at 150)
   fingersmc_pil_add_qemu_test(pil_fault_crc_to_firmware 3 "firmware rejected a frame of the host: CRC.* at sample 200$"
     path --qemu ${_pil_exact} --inject flip-bit-to-firmware --at 200)
-  fingersmc_pil_add_qemu_test(pil_fault_duplicate 3 "sequence number jumped to 254, expected 255.* at sample 251$"
+  fingersmc_pil_add_qemu_test(pil_fault_duplicate 3 "sequence number jumped to 255, expected 256.* at sample 251$"
     path --qemu ${_pil_exact} --inject duplicate --at 250)
   fingersmc_pil_add_qemu_test(pil_fault_sequence_jump 3 "sequence number jumped.* at sample 300$" path
     --qemu ${_pil_exact} --inject seq-jump --at 300)

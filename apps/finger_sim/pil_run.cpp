@@ -84,7 +84,7 @@ sim::ScenarioResult runPil(const CliOptions& c, const sim::ScenarioOptions& o, c
   const double cycles_per_tick = facts.instructions ? pil::kQemuInstructionsPerTick : 1.0;
 
   pil::PilController controller(*target, timeoutOf(c));
-  facts.build_id = controller.handshake(pil::effectiveSmcOptions(o)).build_id;
+  facts.build_id = pil::configureFirmware(controller, o).build_id;
 
   std::vector<double> cycles;
   cycles.reserve(static_cast<std::size_t>(sim::sampleCount(o)) + 1u);

@@ -3,7 +3,10 @@
 // firmware, lock-step with a host that simulates the finger
 // (docs/embedded.md, "Processor-in-the-loop"). It blocks on a frame from
 // UART0, answers it, and blocks again: the host owns time, so the results
-// never depend on wall-clock timing. Each step is timed with SysTick; under
+// never depend on wall-clock timing. The reference trajectory arrives once,
+// before the run, and the firmware evaluates it at each sample itself, in
+// double as the host does, so that the host's frames carry only the
+// measurement. Each step is timed with SysTick; under
 // QEMU's -icount shift=0 the count is deterministic.
 //
 // Static storage only: no heap, no exceptions, no virtual calls.
@@ -13,6 +16,7 @@
 #include "board.h"
 #include "c_options.hpp"
 #include "fingersmc/pil/messages.h"
+#include "fingersmc/pil/reference_wire.hpp"
 #include "fingersmc/pil/smc_options_wire.hpp"
 #include "uart.h"
 
@@ -31,6 +35,9 @@ fingersmc_smc_f c_controller;
 fingersmc::pil::SmcOptions c_options;  // what c_controller was initialized with
 std::uint8_t interface = FINGERSMC_PIL_INTERFACE_CPP;
 bool configured = false;  // states are refused until options arrive
+fingersmc::PolynomialReference<double> reference;
+double dt_s = 0.0;
+bool have_reference = false;  // ... and until a reference arrives
 std::uint16_t tx_seq = 0;
 std::uint8_t rx[FINGERSMC_PIL_MAX_FRAME_BYTES];
 std::uint8_t scratch[FINGERSMC_PIL_MAX_RAW_BYTES];
@@ -114,15 +121,16 @@ void copyOut(const Vector& v, float* out) {
 
 // One step through the C interface; the C interface reports no separate
 // allocation status, so the command's allocation_status stays 0.
-void stepC(const fingersmc_pil_state& s, fingersmc_pil_command& c) {
+void stepC(const fingersmc_pil_state& s, const fingersmc::ReferenceSample<float>& ref,
+           fingersmc_pil_command& c) {
   fingersmc_state_f x;
   fingersmc_reference_f r;
   for (int i = 0; i < fingersmc::kJoints; ++i) {
     x.theta_rad[i] = s.theta_rad[i];
     x.omega_rad_s[i] = s.omega_rad_s[i];
-    r.theta_rad[i] = s.ref_theta_rad[i];
-    r.omega_rad_s[i] = s.ref_omega_rad_s[i];
-    r.alpha_rad_s2[i] = s.ref_alpha_rad_s2[i];
+    r.theta_rad[i] = ref.theta(i);
+    r.omega_rad_s[i] = ref.omega(i);
+    r.alpha_rad_s2[i] = ref.alpha(i);
   }
   fingersmc_tendon_forces_f f;
   board_systick_free_running();
@@ -141,11 +149,16 @@ void stepC(const fingersmc_pil_state& s, fingersmc_pil_command& c) {
   c.step_ticks = board_systick_elapsed(t0, t1);
 }
 
-void stepCpp(const fingersmc_pil_state& s, fingersmc_pil_command& c);
+void stepCpp(const fingersmc_pil_state& s, const fingersmc::ReferenceSample<float>& r,
+             fingersmc_pil_command& c);
 
 void onState(const fingersmc_pil_frame& frame) {
   if (!configured) {
     sendError(FINGERSMC_PIL_ERROR_NOT_CONFIGURED, frame.type, frame.seq, 0u, "state before options");
+    return;
+  }
+  if (!have_reference) {
+    sendError(FINGERSMC_PIL_ERROR_NOT_CONFIGURED, frame.type, frame.seq, 1u, "state before reference");
     return;
   }
   fingersmc_pil_state s;
@@ -153,27 +166,27 @@ void onState(const fingersmc_pil_frame& frame) {
 #ifdef FINGERSMC_PIL_RESET_AT_SAMPLE
   if (s.k == FINGERSMC_PIL_RESET_AT_SAMPLE) systemReset();
 #endif
+  // Outside the timed step: a firmware that follows a trajectory computes
+  // its samples too, but they are not the controller's cost.
+  const fingersmc::ReferenceSample<float> r = fingersmc::pil::floatReferenceAt(reference, dt_s, s.k);
   fingersmc_pil_command c{};
   c.k = s.k;
   if (interface == FINGERSMC_PIL_INTERFACE_C) {
-    stepC(s, c);
+    stepC(s, r, c);
   } else {
-    stepCpp(s, c);
+    stepCpp(s, r, c);
   }
   std::uint8_t p[FINGERSMC_PIL_COMMAND_BYTES];
   fingersmc_pil_encode_command(&c, p);
   send(FINGERSMC_PIL_COMMAND, p, sizeof p);
 }
 
-void stepCpp(const fingersmc_pil_state& s, fingersmc_pil_command& c) {
+void stepCpp(const fingersmc_pil_state& s, const fingersmc::ReferenceSample<float>& r,
+             fingersmc_pil_command& c) {
   fingersmc::JointState<float> x;
-  fingersmc::ReferenceSample<float> r;
   for (int i = 0; i < fingersmc::kJoints; ++i) {
     x.theta(i) = s.theta_rad[i];
     x.omega(i) = s.omega_rad_s[i];
-    r.theta(i) = s.ref_theta_rad[i];
-    r.omega(i) = s.ref_omega_rad_s[i];
-    r.alpha(i) = s.ref_alpha_rad_s2[i];
   }
   fingersmc::JointVector<float> u;
   fingersmc::TendonForces<float> f;
@@ -250,6 +263,22 @@ void onReset(const fingersmc_pil_frame& frame) {
   send(FINGERSMC_PIL_RESET_ACK, nullptr, 0u);
 }
 
+void onReference(const fingersmc_pil_frame& frame) {
+  fingersmc_pil_reference w;
+  fingersmc_pil_decode_reference(frame.payload, &w);
+  if (!fingersmc::pil::referenceFromWire(w, reference, dt_s)) {
+    have_reference = false;  // a host whose reference was refused must not run on an older one
+    sendError(FINGERSMC_PIL_ERROR_INVALID_REFERENCE, frame.type, frame.seq, w.order, "bad reference");
+    return;
+  }
+  have_reference = true;
+  fingersmc_pil_reference_ack a{};
+  a.digest = fingersmc::pil::referenceDigest(reference, dt_s);  // re-encoded from what it holds
+  std::uint8_t p[FINGERSMC_PIL_REFERENCE_ACK_BYTES];
+  fingersmc_pil_encode_reference_ack(&a, p);
+  send(FINGERSMC_PIL_REFERENCE_ACK, p, sizeof p);
+}
+
 // Short texts: the error message holds 31 characters.
 const char* shortName(fingersmc_pil_frame_result r) {
   switch (r) {
@@ -301,6 +330,9 @@ void onFrame(std::size_t n) {
       break;
     case FINGERSMC_PIL_RESET:
       onReset(frame);
+      break;
+    case FINGERSMC_PIL_REFERENCE:
+      onReference(frame);
       break;
     default:
       sendError(FINGERSMC_PIL_ERROR_UNEXPECTED_TYPE, frame.type, frame.seq, 0u, "not a host message");

@@ -20,6 +20,8 @@ const char* typeName(std::uint8_t type) {
       return "state";
     case FINGERSMC_PIL_RESET:
       return "reset";
+    case FINGERSMC_PIL_REFERENCE:
+      return "reference";
     case FINGERSMC_PIL_HANDSHAKE:
       return "handshake";
     case FINGERSMC_PIL_OPTIONS_ACK:
@@ -28,6 +30,8 @@ const char* typeName(std::uint8_t type) {
       return "command";
     case FINGERSMC_PIL_RESET_ACK:
       return "reset-ack";
+    case FINGERSMC_PIL_REFERENCE_ACK:
+      return "reference-ack";
     case FINGERSMC_PIL_ERROR:
       return "error";
     default:
@@ -243,6 +247,22 @@ PilIdentity PilController::handshake(const SmcOptions& options, PilInterface int
   return id;
 }
 
+void PilController::loadReference(const PolynomialReference<double>& reference, double dt_s) {
+  const fingersmc_pil_reference w = referenceToWire(reference, dt_s);
+  std::uint8_t p[FINGERSMC_PIL_REFERENCE_BYTES];
+  fingersmc_pil_encode_reference(&w, p);
+  send(FINGERSMC_PIL_REFERENCE, p, sizeof p, kNoSample);
+  const Frame ack = expect(FINGERSMC_PIL_REFERENCE_ACK, kNoSample, handshake_timeout_);
+  fingersmc_pil_reference_ack a;
+  fingersmc_pil_decode_reference_ack(ack.payload.data(), &a);
+  const std::uint32_t host_digest = fingersmc_pil_reference_digest(&w);
+  if (a.digest != host_digest) {
+    throw PilError(PilFault::protocol, kNoSample,
+                   "the firmware holds another reference than the host sent (digest " + hex32(a.digest) +
+                       ", host " + hex32(host_digest) + ")");
+  }
+}
+
 void PilController::reset(const JointVector<float>& theta0_rad) {
   fingersmc_pil_reset m;
   copyOut(theta0_rad, m.theta0_rad);
@@ -252,15 +272,11 @@ void PilController::reset(const JointVector<float>& theta0_rad) {
   (void)expect(FINGERSMC_PIL_RESET_ACK, 0, sample_timeout_);
 }
 
-PilCommand PilController::step(long k, const JointState<float>& measured,
-                               const ReferenceSample<float>& reference) {
+PilCommand PilController::step(long k, const JointState<float>& measured) {
   fingersmc_pil_state s;
   s.k = static_cast<std::uint32_t>(k);
   copyOut(measured.theta, s.theta_rad);
   copyOut(measured.omega, s.omega_rad_s);
-  copyOut(reference.theta, s.ref_theta_rad);
-  copyOut(reference.omega, s.ref_omega_rad_s);
-  copyOut(reference.alpha, s.ref_alpha_rad_s2);
   std::uint8_t p[FINGERSMC_PIL_STATE_BYTES];
   fingersmc_pil_encode_state(&s, p);
   send(FINGERSMC_PIL_STATE, p, sizeof p, k);

@@ -30,12 +30,11 @@ JointState<float> toFloat(const JointState<double>& x) {
   return y;
 }
 
-ReferenceSample<float> toFloat(const ReferenceSample<double>& r) {
-  ReferenceSample<float> y;
-  y.theta = r.theta.cast<float>();
-  y.omega = r.omega.cast<float>();
-  y.alpha = r.alpha.cast<float>();
-  return y;
+PilIdentity configureFirmware(PilController& controller, const sim::ScenarioOptions& o,
+                              PilInterface interface) {
+  const PilIdentity id = controller.handshake(effectiveSmcOptions(o), interface);
+  controller.loadReference(o.reference, o.dt_s);
+  return id;
 }
 
 sim::ExternalStep externalStepOf(const PilCommand& c) {
@@ -52,9 +51,9 @@ sim::ExternalStep externalStepOf(const PilCommand& c) {
 
 sim::ExternalController firmwareController(PilController& controller, CommandObserver observe) {
   return [&controller, observe = std::move(observe)](long k, const JointState<double>& measured,
-                                                     const ReferenceSample<double>& ref) {
+                                                     const ReferenceSample<double>&) {
     if (k == 0) controller.reset(measured.theta.cast<float>());
-    const PilCommand c = controller.step(k, toFloat(measured), toFloat(ref));
+    const PilCommand c = controller.step(k, toFloat(measured));
     if (observe) observe(k, c);
     return externalStepOf(c);
   };

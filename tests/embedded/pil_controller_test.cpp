@@ -28,14 +28,16 @@ class ScriptedFirmware final : public pil::Target {
  public:
   std::uint16_t version = FINGERSMC_PIL_VERSION;
   std::uint8_t scalar = FINGERSMC_PIL_SCALAR_FLOAT32;
-  std::uint32_t digest_offset = 0;   // added to the options digest it reports
-  long answer_k_offset = 0;          // added to the sample it answers
-  bool silent_on_state = false;      // never answers a state
-  bool error_on_state = false;       // rejects every state
-  bool reset_ack_for_state = false;  // answers a state with the wrong type
-  bool noise_before_hello = true;    // a boot announcement and line noise precede the hello
-  bool silent_on_hello = false;      // never answers a hello (no firmware on the line)
-  bool gone_on_state = false;        // the link fails while the host sends a state
+  std::uint32_t digest_offset = 0;            // added to the options digest it reports
+  std::uint32_t reference_digest_offset = 0;  // added to the reference digest it reports
+  bool have_reference = false;                // a reference arrived (states before it are a host error)
+  long answer_k_offset = 0;                   // added to the sample it answers
+  bool silent_on_state = false;               // never answers a state
+  bool error_on_state = false;                // rejects every state
+  bool reset_ack_for_state = false;           // answers a state with the wrong type
+  bool noise_before_hello = true;             // a boot announcement and line noise precede the hello
+  bool silent_on_hello = false;               // never answers a hello (no firmware on the line)
+  bool gone_on_state = false;                 // the link fails while the host sends a state
 
   void write(const std::uint8_t* data, std::size_t n) override {
     rx_.insert(rx_.end(), data, data + n);
@@ -97,10 +99,22 @@ class ScriptedFirmware final : public pil::Target {
       std::uint8_t p[FINGERSMC_PIL_OPTIONS_ACK_BYTES];
       fingersmc_pil_encode_options_ack(&a, p);
       send(FINGERSMC_PIL_OPTIONS_ACK, p, sizeof p);
+    } else if (f.type == FINGERSMC_PIL_REFERENCE) {
+      fingersmc_pil_reference w;
+      fingersmc_pil_decode_reference(f.payload, &w);
+      PolynomialReference<double> r;
+      double dt_s = 0.0;
+      REQUIRE(pil::referenceFromWire(w, r, dt_s));
+      have_reference = true;
+      fingersmc_pil_reference_ack a{pil::referenceDigest(r, dt_s) + reference_digest_offset};
+      std::uint8_t p[FINGERSMC_PIL_REFERENCE_ACK_BYTES];
+      fingersmc_pil_encode_reference_ack(&a, p);
+      send(FINGERSMC_PIL_REFERENCE_ACK, p, sizeof p);
     } else if (f.type == FINGERSMC_PIL_RESET) {
       send(FINGERSMC_PIL_RESET_ACK, nullptr, 0);
     } else if (f.type == FINGERSMC_PIL_STATE) {
       if (gone_on_state) throw PilError(PilFault::target_exited, pil::kNoSample, "the target went away");
+      REQUIRE(have_reference);
       fingersmc_pil_state s;
       fingersmc_pil_decode_state(f.payload, &s);
       if (silent_on_state) return;
@@ -145,11 +159,26 @@ PilError caught(F f) {
 
 using std::chrono::milliseconds;
 
-/// The host's side of a session: the handshake, then `steps` samples.
+/// A reference of order 2 with distinct coefficients.
+PolynomialReference<double> someReference() {
+  PolynomialReference<double> r;
+  r.order = 2;
+  r.t_end_s = 1.0;
+  r.t_mid_s = 0.5;
+  r.half_span_s = 0.5;
+  r.coeffs[0] = {0.1, 0.2, 0.3};
+  r.coeffs[1] = {-0.4, 0.5, -0.6};
+  r.coeffs[2] = {0.7, -0.8, 0.9};
+  return r;
+}
+
+/// The host's side of a session: the handshake and the reference, then
+/// `steps` samples.
 void handshakeAndStep(ScriptedFirmware& fw, long steps) {
   pil::PilController c(fw, milliseconds(50), milliseconds(200));
   c.handshake(pil::SmcOptions{});
-  for (long k = 0; k < steps; ++k) c.step(k, stateAt(0.1f), ReferenceSample<float>{});
+  c.loadReference(someReference(), 1e-3);
+  for (long k = 0; k < steps; ++k) c.step(k, stateAt(0.1f));
 }
 
 // Each check below sets one ScriptedFirmware knob and expects the fault and
@@ -158,11 +187,11 @@ void handshakeAndStep(ScriptedFirmware& fw, long steps) {
 
 void checkProtocolVersion() {
   ScriptedFirmware fw;
-  fw.version = 2;
+  fw.version = 1;
   const PilError e = caught([&] { handshakeAndStep(fw, 0); });
   CHECK(e.fault() == PilFault::protocol);
   CHECK(std::string(e.what()) ==
-        "pil: the firmware speaks protocol version 2, this host version 1 during set-up");
+        "pil: the firmware speaks protocol version 1, this host version 2 during set-up");
 }
 
 void checkCInterfaceMissing() {
@@ -186,6 +215,14 @@ void checkOptionsDigest() {
   const PilError e = caught([&] { handshakeAndStep(fw, 0); });
   CHECK(e.fault() == PilFault::protocol);
   CHECK(std::string(e.what()).find("runs other options than the host sent") != std::string::npos);
+}
+
+void checkReferenceDigest() {
+  ScriptedFirmware fw;
+  fw.reference_digest_offset = 1;
+  const PilError e = caught([&] { handshakeAndStep(fw, 0); });
+  CHECK(e.fault() == PilFault::protocol);
+  CHECK(std::string(e.what()).find("holds another reference than the host sent") != std::string::npos);
 }
 
 void checkAnswerForAnotherSample() {
@@ -251,9 +288,11 @@ TEST_CASE("PilController runs the protocol with a conforming firmware", "[pil]")
   CHECK(id.version == FINGERSMC_PIL_VERSION);
   CHECK(id.build_id == 0x1234abcdu);
   CHECK(id.options_digest == pil::smcOptionsDigest(pil::SmcOptions{}));
+  c.loadReference(someReference(), 1e-3);
+  CHECK(fw.have_reference);
   c.reset(JointVector<float>::Zero());
   for (long k = 0; k < 3; ++k) {
-    const pil::PilCommand cmd = c.step(k, stateAt(0.25f * static_cast<float>(k)), ReferenceSample<float>{});
+    const pil::PilCommand cmd = c.step(k, stateAt(0.25f * static_cast<float>(k)));
     CHECK(cmd.k == k);
     CHECK(cmd.u_Nm(1) == 0.5f * static_cast<float>(k));
     CHECK(cmd.step_ticks == 21u);
@@ -265,6 +304,7 @@ TEST_CASE("PilController names each protocol fault and its sample", "[pil]") {
   SECTION("the C interface asked of a firmware without it") { checkCInterfaceMissing(); }
   SECTION("scalar type") { checkScalarType(); }
   SECTION("options digest") { checkOptionsDigest(); }
+  SECTION("reference digest") { checkReferenceDigest(); }
   SECTION("answer for another sample") { checkAnswerForAnotherSample(); }
   SECTION("no answer") { checkNoAnswer(); }
   SECTION("a link that fails while the host sends") { checkLinkFailsWhileSending(); }

@@ -152,12 +152,12 @@ std::vector<LoopRow> runFirmware(const Args& a, const sim::ScenarioOptions& o, d
     link = relay.get();
   }
   pil::PilController controller(*link, std::chrono::milliseconds(a.timeout_ms));
-  build = controller.handshake(pil::effectiveSmcOptions(o), a.interface).build_id;
+  build = pil::configureFirmware(controller, o, a.interface).build_id;
   const auto start = std::chrono::steady_clock::now();
   std::vector<LoopRow> rows = pil::test::runClosedLoop(
-      o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref) {
+      o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>&) {
         if (k == 0) controller.reset(seen.theta.cast<float>());
-        return fromCommand(controller.step(k, pil::toFloat(seen), pil::toFloat(ref)));
+        return fromCommand(controller.step(k, pil::toFloat(seen)));
       });
   loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rows;
@@ -171,7 +171,7 @@ std::vector<LoopRow> runHost(const sim::ScenarioOptions& o) {
         if (k == 0) c.reset(x.theta);
         TendonForces<float> f;
         StepOutput s;
-        s.u = c.step(x, pil::toFloat(ref), f).cast<double>();
+        s.u = c.step(x, pil::roundToFloat(ref), f).cast<double>();
         s.forces.flexor = f.flexor.cast<double>();
         s.forces.extensor = f.extensor.cast<double>();
         s.sigma = c.sigma().cast<double>();

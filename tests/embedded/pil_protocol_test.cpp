@@ -3,11 +3,14 @@
 // frame checks that tell a lost byte from a flipped bit, the message
 // layouts of docs/embedded.md and the options digest.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "fingersmc/pil/messages.h"
+#include "fingersmc/pil/reference_wire.hpp"
 #include "fingersmc/pil/smc_options_wire.hpp"
 
 namespace {
@@ -26,6 +29,17 @@ std::uint32_t bitsOf(float f) {
 }
 
 std::uint32_t u32At(const std::uint8_t* p, std::size_t at) { return fingersmc_pil_get_u32(p, &at); }
+
+std::uint64_t u64At(const std::uint8_t* p, std::size_t at) {
+  const std::uint64_t lo = fingersmc_pil_get_u32(p, &at);
+  return lo | (static_cast<std::uint64_t>(fingersmc_pil_get_u32(p, &at)) << 32);
+}
+
+std::uint64_t bitsOf(double d) {
+  std::uint64_t b;
+  std::memcpy(&b, &d, sizeof b);
+  return b;
+}
 
 // An encoded frame without its delimiter, ready for fingersmc_pil_frame_decode.
 std::vector<std::uint8_t> frameOf(std::uint8_t type, std::uint16_t seq, const std::uint8_t* payload,
@@ -98,11 +112,10 @@ TEST_CASE("PIL frames tell a lost byte from a flipped bit", "[pil]") {
   s.k = 0x01020304u;
   for (int i = 0; i < 3; ++i) {
     s.theta_rad[i] = 0.1f * static_cast<float>(i + 1);
-    s.omega_rad_s[i] = -1.5f;
-    s.ref_theta_rad[i] = 0.0f;  // zeros exercise the stuffing
-    s.ref_omega_rad_s[i] = 2.0f;
-    s.ref_alpha_rad_s2[i] = -0.0f;
   }
+  s.omega_rad_s[0] = 0.0f;  // zeros exercise the stuffing
+  s.omega_rad_s[1] = 2.0f;
+  s.omega_rad_s[2] = -0.0f;
   std::uint8_t p[FINGERSMC_PIL_STATE_BYTES];
   fingersmc_pil_encode_state(&s, p);
   const std::vector<std::uint8_t> good = frameOf(FINGERSMC_PIL_STATE, 0xBEEF, p, sizeof p);
@@ -116,7 +129,7 @@ TEST_CASE("PIL frames tell a lost byte from a flipped bit", "[pil]") {
   fingersmc_pil_decode_state(f.payload, &back);
   CHECK(back.k == s.k);
   CHECK(std::memcmp(back.theta_rad, s.theta_rad, sizeof s.theta_rad) == 0);
-  CHECK(bitsOf(back.ref_alpha_rad_s2[2]) == 0x80000000u);  // -0 travels as is
+  CHECK(bitsOf(back.omega_rad_s[2]) == 0x80000000u);  // -0 travels as is
 
   // Every single lost byte: the wrong length, or stuffing that no longer
   // parses (a code byte lost); never accepted. The type byte (encoded byte
@@ -267,4 +280,71 @@ TEST_CASE("PIL SMC options: documented order, round trip and digest", "[pil]") {
   CHECK(through_c.interface == FINGERSMC_PIL_INTERFACE_C);
   CHECK(fingersmc::pil::smcOptionsDigest(o, FINGERSMC_PIL_INTERFACE_C) !=
         fingersmc::pil::smcOptionsDigest(o));
+}
+
+TEST_CASE("PIL reference: documented order, binary64 bit patterns, checks and digest", "[pil]") {
+  fingersmc::PolynomialReference<double> r;
+  r.order = 6;
+  r.t_begin_s = 0.0;
+  r.t_end_s = 0.96;
+  r.t_mid_s = 0.48;
+  r.half_span_s = 0.48;
+  r.coeffs[0][0] = 0.1;
+  r.coeffs[1][3] = -0.0;                  // -0 travels as is
+  r.coeffs[2][6] = 4.9e-324;              // the smallest subnormal too
+  r.coeffs[2][10] = -1.2345678901234567;  // the last slot: joint 3, power 10
+  const double dt_s = 1e-3;
+  const fingersmc_pil_reference w = fingersmc::pil::referenceToWire(r, dt_s);
+  std::uint8_t p[FINGERSMC_PIL_REFERENCE_BYTES];
+  fingersmc_pil_encode_reference(&w, p);
+  CHECK(p[0] == 6u);
+  CHECK((p[1] | p[2] | p[3]) == 0u);
+  CHECK(u64At(p, 4) == bitsOf(1e-3));                  // dt_s
+  CHECK(u64At(p, 4 + 8 * 2) == bitsOf(0.96));          // t_end_s
+  CHECK(u64At(p, 4 + 8 * 4) == bitsOf(0.48));          // half_span_s
+  CHECK(u64At(p, 44) == bitsOf(0.1));                  // coeffs[0][0]
+  CHECK(u64At(p, 44 + 8 * (11 + 3)) == bitsOf(-0.0));  // coeffs[1][3]
+  CHECK(u64At(p, 44 + 8 * (22 + 6)) == 1u);            // coeffs[2][6], subnormal
+  CHECK(u64At(p, 44 + 8 * 32) == bitsOf(-1.2345678901234567));
+  CHECK(44u + 8u * 33u == FINGERSMC_PIL_REFERENCE_BYTES);
+  CHECK(fingersmc::pil::referenceDigest(r, dt_s) == fingersmc_pil_crc32(p, sizeof p));
+
+  fingersmc_pil_reference wb;
+  fingersmc_pil_decode_reference(p, &wb);
+  fingersmc::PolynomialReference<double> back;
+  double dt_back = 0.0;
+  REQUIRE(fingersmc::pil::referenceFromWire(wb, back, dt_back));
+  CHECK(dt_back == dt_s);
+  CHECK(fingersmc::pil::referenceDigest(back, dt_back) == fingersmc::pil::referenceDigest(r, dt_s));
+  for (std::uint32_t k : {0u, 1u, 480u, 961u, 2000u}) {
+    const fingersmc::ReferenceSample<float> a = fingersmc::pil::floatReferenceAt(back, dt_back, k);
+    const fingersmc::ReferenceSample<double> d = r.evaluate(static_cast<double>(k) * dt_s);
+    CHECK(a.theta == d.theta.cast<float>());
+    CHECK(a.alpha == d.alpha.cast<float>());
+  }
+
+  // One ulp of one coefficient, or of the period, changes the digest.
+  fingersmc::PolynomialReference<double> nudged = r;
+  nudged.coeffs[1][1] = std::nextafter(0.0, 1.0);
+  CHECK(fingersmc::pil::referenceDigest(nudged, dt_s) != fingersmc::pil::referenceDigest(r, dt_s));
+  CHECK(fingersmc::pil::referenceDigest(r, std::nextafter(dt_s, 1.0)) !=
+        fingersmc::pil::referenceDigest(r, dt_s));
+
+  // Each out-of-range field is refused, and nothing is written.
+  const auto refused = [&](void (*spoil)(fingersmc_pil_reference&)) {
+    fingersmc_pil_reference bad = w;
+    spoil(bad);
+    fingersmc::PolynomialReference<double> out;
+    double dt_out = -1.0;
+    const bool ok = fingersmc::pil::referenceFromWire(bad, out, dt_out);
+    return !ok && dt_out == -1.0 && out.order == 0;
+  };
+  CHECK(refused([](fingersmc_pil_reference& b) { b.order = 11; }));
+  CHECK(refused([](fingersmc_pil_reference& b) { b.dt_s = 0.0; }));
+  CHECK(refused([](fingersmc_pil_reference& b) { b.dt_s = std::numeric_limits<double>::infinity(); }));
+  CHECK(refused([](fingersmc_pil_reference& b) { b.half_span_s = -0.48; }));
+  CHECK(refused([](fingersmc_pil_reference& b) { b.t_end_s = -1.0; }));
+  CHECK(refused([](fingersmc_pil_reference& b) { b.t_mid_s = std::numeric_limits<double>::quiet_NaN(); }));
+  CHECK(
+      refused([](fingersmc_pil_reference& b) { b.coeffs[2][9] = std::numeric_limits<double>::quiet_NaN(); }));
 }

@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause
  * Payloads of the processor-in-the-loop messages (protocol.h holds the
  * framing; docs/embedded.md, "Processor-in-the-loop", the tables). Reals
- * travel as IEEE-754 binary32 bit patterns, little-endian, in the order of
- * the struct fields below; arrays index the joints MCP, PIP, DIP. Each
+ * travel as IEEE-754 binary32 bit patterns (the reference's as binary64),
+ * little-endian, in the order of the struct fields below; arrays index the joints MCP, PIP, DIP. Each
  * encoder fills exactly FINGERSMC_PIL_<TYPE>_BYTES; each decoder reads them
  * from a payload that fingersmc_pil_frame_decode has length-checked. */
 #ifndef FINGERSMC_PIL_MESSAGES_H
@@ -41,10 +41,13 @@ enum {
   FINGERSMC_PIL_ERROR_BAD_CRC = 3,
   FINGERSMC_PIL_ERROR_UNKNOWN_TYPE = 4,
   FINGERSMC_PIL_ERROR_TOO_LONG = 5,
-  FINGERSMC_PIL_ERROR_NOT_CONFIGURED = 6,   /**< a state or reset before valid options */
+  FINGERSMC_PIL_ERROR_NOT_CONFIGURED =
+      6, /**< a state or reset before valid options, a state before a reference */
   FINGERSMC_PIL_ERROR_INVALID_OPTIONS = 7,  /**< the controller's validate() refused them */
   FINGERSMC_PIL_ERROR_UNSUPPORTED_KIND = 8, /**< a controller kind this image does not run */
-  FINGERSMC_PIL_ERROR_UNEXPECTED_TYPE = 9   /**< a firmware -> host type sent to the firmware */
+  FINGERSMC_PIL_ERROR_UNEXPECTED_TYPE = 9,  /**< a firmware -> host type sent to the firmware */
+  FINGERSMC_PIL_ERROR_INVALID_REFERENCE =
+      10 /**< the reference's order, times or coefficients are out of range */
 };
 
 /** Controller-specific slots of the options message. SMC: lambda_per_s[3],
@@ -79,11 +82,31 @@ typedef struct {
   float gains[FINGERSMC_PIL_GAIN_SLOTS];
 } fingersmc_pil_options;
 
+/** Coefficients per joint in the reference message: powers 0..10. */
+#define FINGERSMC_PIL_REFERENCE_COEFFS 11
+
+/** One measurement; the firmware evaluates the reference itself at
+ * t_k = k dt_s from the reference message, so each sample's frame carries
+ * only what the host alone knows. */
 typedef struct {
   uint32_t k; /**< sample index */
   float theta_rad[3], omega_rad_s[3];
-  float ref_theta_rad[3], ref_omega_rad_s[3], ref_alpha_rad_s2[3];
 } fingersmc_pil_state;
+
+/** The reference trajectory (fingersmc::PolynomialReference<double>) and
+ * the sample period, in double: the firmware evaluates it at t_k = k dt_s
+ * in double and rounds the sample to float, as the host's float loop does,
+ * so its reference is the host's to the bit. */
+typedef struct {
+  uint8_t order; /**< polynomial order, 0..10 */
+  double dt_s;   /**< sample period [s] */
+  double t_begin_s, t_end_s, t_mid_s, half_span_s;
+  double coeffs[3][FINGERSMC_PIL_REFERENCE_COEFFS]; /**< [joint][power], rad */
+} fingersmc_pil_reference;
+
+typedef struct {
+  uint32_t digest; /**< fingersmc_pil_reference_digest of the reference as the firmware holds it */
+} fingersmc_pil_reference_ack;
 
 typedef struct {
   float theta0_rad[3];
@@ -205,18 +228,55 @@ static inline void fingersmc_pil_encode_state(const fingersmc_pil_state* m, uint
   fingersmc_pil_put_u32(p, &at, m->k);
   fingersmc_pil_put_f32s(p, &at, m->theta_rad, 3);
   fingersmc_pil_put_f32s(p, &at, m->omega_rad_s, 3);
-  fingersmc_pil_put_f32s(p, &at, m->ref_theta_rad, 3);
-  fingersmc_pil_put_f32s(p, &at, m->ref_omega_rad_s, 3);
-  fingersmc_pil_put_f32s(p, &at, m->ref_alpha_rad_s2, 3);
 }
 static inline void fingersmc_pil_decode_state(const uint8_t* p, fingersmc_pil_state* m) {
   size_t at = 0;
   m->k = fingersmc_pil_get_u32(p, &at);
   fingersmc_pil_get_f32s(p, &at, m->theta_rad, 3);
   fingersmc_pil_get_f32s(p, &at, m->omega_rad_s, 3);
-  fingersmc_pil_get_f32s(p, &at, m->ref_theta_rad, 3);
-  fingersmc_pil_get_f32s(p, &at, m->ref_omega_rad_s, 3);
-  fingersmc_pil_get_f32s(p, &at, m->ref_alpha_rad_s2, 3);
+}
+
+/** The reference's bytes: order, three zero bytes, then the 38 doubles in
+ * field order (dt_s, t_begin_s, t_end_s, t_mid_s, half_span_s, the
+ * coefficients joint by joint). */
+static inline void fingersmc_pil_encode_reference(const fingersmc_pil_reference* m, uint8_t* p) {
+  size_t at = 0;
+  int i;
+  fingersmc_pil_put_u8(p, &at, m->order);
+  for (i = 0; i < 3; ++i) fingersmc_pil_put_u8(p, &at, 0u);
+  fingersmc_pil_put_f64(p, &at, m->dt_s);
+  fingersmc_pil_put_f64(p, &at, m->t_begin_s);
+  fingersmc_pil_put_f64(p, &at, m->t_end_s);
+  fingersmc_pil_put_f64(p, &at, m->t_mid_s);
+  fingersmc_pil_put_f64(p, &at, m->half_span_s);
+  for (i = 0; i < 3; ++i) fingersmc_pil_put_f64s(p, &at, m->coeffs[i], FINGERSMC_PIL_REFERENCE_COEFFS);
+}
+static inline void fingersmc_pil_decode_reference(const uint8_t* p, fingersmc_pil_reference* m) {
+  size_t at = 4;
+  int i;
+  m->order = p[0];
+  m->dt_s = fingersmc_pil_get_f64(p, &at);
+  m->t_begin_s = fingersmc_pil_get_f64(p, &at);
+  m->t_end_s = fingersmc_pil_get_f64(p, &at);
+  m->t_mid_s = fingersmc_pil_get_f64(p, &at);
+  m->half_span_s = fingersmc_pil_get_f64(p, &at);
+  for (i = 0; i < 3; ++i) fingersmc_pil_get_f64s(p, &at, m->coeffs[i], FINGERSMC_PIL_REFERENCE_COEFFS);
+}
+
+/** The reference's digest: CRC-32 over its encoded bytes. */
+static inline uint32_t fingersmc_pil_reference_digest(const fingersmc_pil_reference* m) {
+  uint8_t p[FINGERSMC_PIL_REFERENCE_BYTES];
+  fingersmc_pil_encode_reference(m, p);
+  return fingersmc_pil_crc32(p, sizeof p);
+}
+
+static inline void fingersmc_pil_encode_reference_ack(const fingersmc_pil_reference_ack* m, uint8_t* p) {
+  size_t at = 0;
+  fingersmc_pil_put_u32(p, &at, m->digest);
+}
+static inline void fingersmc_pil_decode_reference_ack(const uint8_t* p, fingersmc_pil_reference_ack* m) {
+  size_t at = 0;
+  m->digest = fingersmc_pil_get_u32(p, &at);
 }
 
 static inline void fingersmc_pil_encode_reset(const fingersmc_pil_reset* m, uint8_t* p) {

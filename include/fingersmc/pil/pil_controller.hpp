@@ -2,7 +2,8 @@
 // The firmware's controller seen from the host (host only): the
 // processor-in-the-loop protocol (protocol.h, messages.h) over a Target,
 // lock-step, one state and one command per sample, each answer awaited
-// for at most a per-sample timeout.
+// for at most a per-sample timeout. The reference goes to the firmware
+// once, before the run; it evaluates it at each sample itself.
 #pragma once
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "fingersmc/pil/pil_error.hpp"
+#include "fingersmc/pil/reference_wire.hpp"
 #include "fingersmc/pil/smc_options_wire.hpp"
 #include "fingersmc/pil/target.hpp"
 
@@ -56,10 +58,16 @@ class PilController {
   /// controller behind `interface` and checks the digest of the options it
   /// runs against the host's.
   PilIdentity handshake(const SmcOptions& options, PilInterface interface = PilInterface::cpp);
+  /// Sends the reference and the sample period (after the handshake,
+  /// before the first step) and checks the digest of what the firmware
+  /// holds against the host's. Its samples are then floatReferenceAt(
+  /// reference, dt_s, k).
+  void loadReference(const PolynomialReference<double>& reference, double dt_s);
   /// Controller reset at th(0) (sample 0 of a run, before its step).
   void reset(const JointVector<float>& theta0_rad);
-  /// One sample: sends state k, returns the firmware's command for k.
-  PilCommand step(long k, const JointState<float>& measured, const ReferenceSample<float>& reference);
+  /// One sample: sends the measurement of sample k, returns the firmware's
+  /// command for k (computed against its own reference sample k).
+  PilCommand step(long k, const JointState<float>& measured);
 
  private:
   struct Frame {

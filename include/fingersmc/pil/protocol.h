@@ -21,37 +21,41 @@ extern "C" {
 #endif
 
 /** Version of this protocol; a change of any layout increments it. */
-#define FINGERSMC_PIL_VERSION 1u
+#define FINGERSMC_PIL_VERSION 2u
 
 /** Message types: host -> firmware below 0x80, firmware -> host above. */
 enum {
-  FINGERSMC_PIL_HELLO = 0x01,       /**< asks for a handshake */
-  FINGERSMC_PIL_OPTIONS = 0x02,     /**< configures the controller */
-  FINGERSMC_PIL_STATE = 0x03,       /**< one sample: measurement and reference */
-  FINGERSMC_PIL_RESET = 0x04,       /**< controller reset at th(0) */
-  FINGERSMC_PIL_HANDSHAKE = 0x81,   /**< identity and configured options' digest */
-  FINGERSMC_PIL_OPTIONS_ACK = 0x82, /**< options accepted, with their digest */
-  FINGERSMC_PIL_COMMAND = 0x83,     /**< one sample's control output */
-  FINGERSMC_PIL_RESET_ACK = 0x84,   /**< reset done */
-  FINGERSMC_PIL_ERROR = 0xEE        /**< the firmware rejected a frame */
+  FINGERSMC_PIL_HELLO = 0x01,         /**< asks for a handshake */
+  FINGERSMC_PIL_OPTIONS = 0x02,       /**< configures the controller */
+  FINGERSMC_PIL_STATE = 0x03,         /**< one sample: the measurement */
+  FINGERSMC_PIL_RESET = 0x04,         /**< controller reset at th(0) */
+  FINGERSMC_PIL_REFERENCE = 0x05,     /**< the reference polynomial and the sample period */
+  FINGERSMC_PIL_HANDSHAKE = 0x81,     /**< identity and configured options' digest */
+  FINGERSMC_PIL_OPTIONS_ACK = 0x82,   /**< options accepted, with their digest */
+  FINGERSMC_PIL_COMMAND = 0x83,       /**< one sample's control output */
+  FINGERSMC_PIL_RESET_ACK = 0x84,     /**< reset done */
+  FINGERSMC_PIL_REFERENCE_ACK = 0x85, /**< reference accepted, with its digest */
+  FINGERSMC_PIL_ERROR = 0xEE          /**< the firmware rejected a frame */
 };
 
 /** Payload lengths [bytes], one per type (messages.h holds the layouts). */
 #define FINGERSMC_PIL_HELLO_BYTES 4u
 #define FINGERSMC_PIL_OPTIONS_BYTES 224u
-#define FINGERSMC_PIL_STATE_BYTES 64u
+#define FINGERSMC_PIL_STATE_BYTES 28u
 #define FINGERSMC_PIL_RESET_BYTES 12u
+#define FINGERSMC_PIL_REFERENCE_BYTES 308u
 #define FINGERSMC_PIL_HANDSHAKE_BYTES 16u
 #define FINGERSMC_PIL_OPTIONS_ACK_BYTES 4u
 #define FINGERSMC_PIL_COMMAND_BYTES 76u
 #define FINGERSMC_PIL_RESET_ACK_BYTES 0u
+#define FINGERSMC_PIL_REFERENCE_ACK_BYTES 4u
 #define FINGERSMC_PIL_ERROR_BYTES 40u
 
 #define FINGERSMC_PIL_HEADER_BYTES 3u
 #define FINGERSMC_PIL_CRC_BYTES 4u
-/** Largest frame before COBS (the options frame). */
+/** Largest frame before COBS (the reference frame). */
 #define FINGERSMC_PIL_MAX_RAW_BYTES \
-  (FINGERSMC_PIL_HEADER_BYTES + FINGERSMC_PIL_OPTIONS_BYTES + FINGERSMC_PIL_CRC_BYTES)
+  (FINGERSMC_PIL_HEADER_BYTES + FINGERSMC_PIL_REFERENCE_BYTES + FINGERSMC_PIL_CRC_BYTES)
 /** Largest frame on the line: COBS-encoded, with its delimiter. */
 #define FINGERSMC_PIL_MAX_FRAME_BYTES (FINGERSMC_PIL_COBS_MAX_ENCODED(FINGERSMC_PIL_MAX_RAW_BYTES) + 1u)
 
@@ -66,6 +70,8 @@ static inline long fingersmc_pil_payload_bytes(uint8_t type) {
       return FINGERSMC_PIL_STATE_BYTES;
     case FINGERSMC_PIL_RESET:
       return FINGERSMC_PIL_RESET_BYTES;
+    case FINGERSMC_PIL_REFERENCE:
+      return FINGERSMC_PIL_REFERENCE_BYTES;
     case FINGERSMC_PIL_HANDSHAKE:
       return FINGERSMC_PIL_HANDSHAKE_BYTES;
     case FINGERSMC_PIL_OPTIONS_ACK:
@@ -74,6 +80,8 @@ static inline long fingersmc_pil_payload_bytes(uint8_t type) {
       return FINGERSMC_PIL_COMMAND_BYTES;
     case FINGERSMC_PIL_RESET_ACK:
       return FINGERSMC_PIL_RESET_ACK_BYTES;
+    case FINGERSMC_PIL_REFERENCE_ACK:
+      return FINGERSMC_PIL_REFERENCE_ACK_BYTES;
     case FINGERSMC_PIL_ERROR:
       return FINGERSMC_PIL_ERROR_BYTES;
     default:

@@ -21,9 +21,14 @@ namespace fingersmc::pil {
 /// firmware runs the paper's SMC only.
 SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOptions& o);
 
-/// The measurement and the reference rounded to float, as the link sends them.
+/// The measurement rounded to float, as the link sends it.
 JointState<float> toFloat(const JointState<double>& x);
-ReferenceSample<float> toFloat(const ReferenceSample<double>& r);
+
+/// The handshake with the scenario's effective SMC options (run through
+/// `interface`), then the scenario's reference and sample period: what
+/// the firmware needs before firmwareController's first step.
+PilIdentity configureFirmware(PilController& controller, const sim::ScenarioOptions& o,
+                              PilInterface interface = PilInterface::cpp);
 
 /// The firmware's answer widened to double, as the loop takes it.
 sim::ExternalStep externalStepOf(const PilCommand& c);
@@ -32,9 +37,11 @@ sim::ExternalStep externalStepOf(const PilCommand& c);
 /// loop uses it.
 using CommandObserver = std::function<void(long k, const PilCommand& command)>;
 
-/// runScenario's external controller on `controller`, whose handshake is
-/// done: the firmware's controller is reset with the measured angles at
-/// sample 0, then steps once per sample. `controller` must outlive the
+/// runScenario's external controller on `controller`, configured by
+/// configureFirmware for the same scenario: the firmware's controller is
+/// reset with the measured angles at sample 0, then steps once per sample
+/// against its own evaluation of the reference (the host's, rounded to
+/// float, to the bit). `controller` must outlive the
 /// returned function. A link fault throws PilError naming the sample.
 sim::ExternalController firmwareController(PilController& controller, CommandObserver observe = {});
 

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause
  * Little-endian byte order of the processor-in-the-loop payloads: unsigned
- * integers and IEEE-754 binary32 bit patterns, written and read at a
+ * integers and IEEE-754 binary32 and binary64 bit patterns, written and read at a
  * running offset into a caller buffer. Plain C99, no heap. */
 #ifndef FINGERSMC_PIL_WIRE_H
 #define FINGERSMC_PIL_WIRE_H
@@ -38,6 +38,19 @@ static inline void fingersmc_pil_put_f32s(uint8_t* buf, size_t* at, const float*
   for (i = 0; i < n; ++i) fingersmc_pil_put_f32(buf, at, v[i]);
 }
 
+/** A double as its IEEE-754 binary64 bit pattern, low word first. */
+static inline void fingersmc_pil_put_f64(uint8_t* buf, size_t* at, double v) {
+  uint64_t bits;
+  memcpy(&bits, &v, sizeof bits);
+  fingersmc_pil_put_u32(buf, at, (uint32_t)(bits & 0xFFFFFFFFu));
+  fingersmc_pil_put_u32(buf, at, (uint32_t)(bits >> 32));
+}
+
+static inline void fingersmc_pil_put_f64s(uint8_t* buf, size_t* at, const double* v, int n) {
+  int i;
+  for (i = 0; i < n; ++i) fingersmc_pil_put_f64(buf, at, v[i]);
+}
+
 static inline uint8_t fingersmc_pil_get_u8(const uint8_t* buf, size_t* at) { return buf[(*at)++]; }
 
 static inline uint16_t fingersmc_pil_get_u16(const uint8_t* buf, size_t* at) {
@@ -63,6 +76,20 @@ static inline float fingersmc_pil_get_f32(const uint8_t* buf, size_t* at) {
 static inline void fingersmc_pil_get_f32s(const uint8_t* buf, size_t* at, float* v, int n) {
   int i;
   for (i = 0; i < n; ++i) v[i] = fingersmc_pil_get_f32(buf, at);
+}
+
+static inline double fingersmc_pil_get_f64(const uint8_t* buf, size_t* at) {
+  const uint64_t lo = fingersmc_pil_get_u32(buf, at);
+  const uint64_t hi = fingersmc_pil_get_u32(buf, at);
+  const uint64_t bits = lo | (hi << 32);
+  double v;
+  memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+static inline void fingersmc_pil_get_f64s(const uint8_t* buf, size_t* at, double* v, int n) {
+  int i;
+  for (i = 0; i < n; ++i) v[i] = fingersmc_pil_get_f64(buf, at);
 }
 
 #ifdef __cplusplus
