@@ -45,6 +45,16 @@ std::string hex32(std::uint32_t v) {
   return s;
 }
 
+/// A configuration the firmware holds differs from what the host sent
+/// when the digests differ; `what` completes "the firmware ...".
+void checkDigest(std::uint32_t firmware, std::uint32_t host, const char* what) {
+  if (firmware != host) {
+    throw PilError(PilFault::protocol, kNoSample,
+                   std::string("the firmware ") + what + " than the host sent (digest " + hex32(firmware) +
+                       ", host " + hex32(host) + ")");
+  }
+}
+
 PilFault faultOf(fingersmc_pil_frame_result r) {
   switch (r) {
     case FINGERSMC_PIL_FRAME_BAD_LENGTH:
@@ -228,16 +238,10 @@ PilIdentity PilController::handshake(const SmcOptions& options, PilInterface int
   const fingersmc_pil_options w = smcOptionsToWire(options, static_cast<std::uint8_t>(interface));
   std::uint8_t p[FINGERSMC_PIL_OPTIONS_BYTES];
   fingersmc_pil_encode_options(&w, p);
-  send(FINGERSMC_PIL_OPTIONS, p, sizeof p, kNoSample);
-  const Frame ack = expect(FINGERSMC_PIL_OPTIONS_ACK, kNoSample, handshake_timeout_);
+  const Frame ack = sendSetting(FINGERSMC_PIL_OPTIONS, p, sizeof p, FINGERSMC_PIL_OPTIONS_ACK);
   fingersmc_pil_options_ack a;
   fingersmc_pil_decode_options_ack(ack.payload.data(), &a);
-  const std::uint32_t host_digest = fingersmc_pil_options_digest(&w);
-  if (a.digest != host_digest) {
-    throw PilError(PilFault::protocol, kNoSample,
-                   "the firmware runs other options than the host sent (digest " + hex32(a.digest) +
-                       ", host " + hex32(host_digest) + ")");
-  }
+  checkDigest(a.digest, fingersmc_pil_options_digest(&w), "runs other options");
   PilIdentity id;
   id.version = h.version;
   id.scalar = h.scalar;
@@ -251,16 +255,16 @@ void PilController::loadReference(const PolynomialReference<double>& reference, 
   const fingersmc_pil_reference w = referenceToWire(reference, dt_s);
   std::uint8_t p[FINGERSMC_PIL_REFERENCE_BYTES];
   fingersmc_pil_encode_reference(&w, p);
-  send(FINGERSMC_PIL_REFERENCE, p, sizeof p, kNoSample);
-  const Frame ack = expect(FINGERSMC_PIL_REFERENCE_ACK, kNoSample, handshake_timeout_);
+  const Frame ack = sendSetting(FINGERSMC_PIL_REFERENCE, p, sizeof p, FINGERSMC_PIL_REFERENCE_ACK);
   fingersmc_pil_reference_ack a;
   fingersmc_pil_decode_reference_ack(ack.payload.data(), &a);
-  const std::uint32_t host_digest = fingersmc_pil_reference_digest(&w);
-  if (a.digest != host_digest) {
-    throw PilError(PilFault::protocol, kNoSample,
-                   "the firmware holds another reference than the host sent (digest " + hex32(a.digest) +
-                       ", host " + hex32(host_digest) + ")");
-  }
+  checkDigest(a.digest, fingersmc_pil_reference_digest(&w), "holds another reference");
+}
+
+PilController::Frame PilController::sendSetting(std::uint8_t type, const std::uint8_t* payload, std::size_t n,
+                                                std::uint8_t ack_type) {
+  send(type, payload, n, kNoSample);
+  return expect(ack_type, kNoSample, handshake_timeout_);
 }
 
 void PilController::reset(const JointVector<float>& theta0_rad) {

@@ -82,6 +82,9 @@ class PilController {
   /// The next frame into `out`; false at the deadline; a frame that fails
   /// to decode throws PilError at `sample`.
   bool tryReceive(Clock::time_point deadline, long sample, Frame& out);
+  /// Sends a setting (options, reference) during set-up and returns its
+  /// acknowledgement of type `ack_type` (handshake_timeout_).
+  Frame sendSetting(std::uint8_t type, const std::uint8_t* payload, std::size_t n, std::uint8_t ack_type);
   /// The answer of type `expected` to the frame just sent, within
   /// `timeout`; checks the sequence number and turns boot handshakes and
   /// error messages into PilError.
