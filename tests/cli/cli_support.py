@@ -48,6 +48,19 @@ def run(args, cwd=None, expect=None, env=None):
     return p.returncode, p.stdout, p.stderr
 
 
+def check_refused(args, want, d, before, keep):
+    """finger_sim refuses `args` in folder d: exit 2, one line on stderr
+    containing `want`, nothing on stdout, no new file in d (listed in
+    `before`) and the earlier trace `keep` untouched."""
+    rc, out, err = run(args, cwd=d)
+    one_line = err.count("\n") == 1 and err.startswith("finger_sim: ")
+    check(rc == 2 and one_line and want in err,
+          f"{args}: exit 2 with one line containing {want!r} (rc {rc}: {err!r})")
+    check(out == "", f"{args}: nothing on stdout (got {out[:60]!r})")
+    check(sorted(os.listdir(d)) == before, f"{args}: no file appeared ({sorted(os.listdir(d))})")
+    check(open(keep).read() == "earlier result\n", f"{args}: the earlier trace is untouched")
+
+
 def fresh_dir(name):
     d = os.path.join(WORK, name)
     shutil.rmtree(d, ignore_errors=True)

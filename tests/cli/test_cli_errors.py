@@ -31,13 +31,7 @@ def group_errors():
         f.write("t_s,mcp_deg,pip_deg,dip_deg\n" + "".join(f"{0.9 - 0.08 * k},1,2,3\n" for k in range(10)))
     before = sorted(os.listdir(d))
     for args, want in bad_arguments():
-        rc, out, err = run(args, cwd=d)
-        one_line = err.count("\n") == 1 and err.startswith("finger_sim: ")
-        check(rc == 2 and one_line and want in err,
-              f"{args}: exit 2 with one line containing {want!r} (rc {rc}: {err!r})")
-        check(out == "", f"{args}: nothing on stdout (got {out[:60]!r})")
-        check(sorted(os.listdir(d)) == before, f"{args}: no file appeared ({sorted(os.listdir(d))})")
-        check(open(keep).read() == "earlier result\n", f"{args}: the earlier trace is untouched")
+        S.check_refused(args, want, d, before, keep)
     failed_and_interrupted_runs(d, before, keep)
 
 

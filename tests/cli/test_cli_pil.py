@@ -45,13 +45,7 @@ def group_pil(a):
         f.write("earlier result\n")
     before = sorted(os.listdir(d))
     for args, want in bad_pil_arguments(a.controllers.split(",")):
-        rc, out, err = run(args, cwd=d)
-        one_line = err.count("\n") == 1 and err.startswith("finger_sim: ")
-        check(rc == 2 and one_line and want in err,
-              f"{args}: exit 2 with one line containing {want!r} (rc {rc}: {err!r})")
-        check(out == "", f"{args}: nothing on stdout (got {out[:60]!r})")
-        check(sorted(os.listdir(d)) == before, f"{args}: no file appeared ({sorted(os.listdir(d))})")
-        check(open(keep).read() == "earlier result\n", f"{args}: the earlier trace is untouched")
+        S.check_refused(args, want, d, before, keep)
 
     # --scalar double is the default; float changes the controller's numbers only.
     run(["--quiet", "--out", "default.csv"], cwd=d, expect=0)
