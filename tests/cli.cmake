@@ -33,7 +33,7 @@ set(_cli_sweep_arg "")
 if(TARGET finger_sweep)
   set(_cli_sweep_arg --sweep $<TARGET_FILE:finger_sweep>)
 endif()
-foreach(group IN ITEMS defaults help effects gains config errors divergence)
+foreach(group IN ITEMS defaults help effects gains config errors divergence pil)
   add_test(NAME cli_${group}
     COMMAND ${FINGERSMC_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_${group}.py
             --exe $<TARGET_FILE:finger_sim> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_work
@@ -41,6 +41,8 @@ foreach(group IN ITEMS defaults help effects gains config errors divergence)
             ${_cli_sweep_arg})
   set_tests_properties(cli_${group} PROPERTIES LABELS "cli" TIMEOUT 300)
 endforeach()
+# --scalar and --pil's refusals need no firmware, but belong with the PIL tests too.
+set_tests_properties(cli_pil PROPERTIES LABELS "cli;pil")
 
 # The fuzz dictionary and all_keys.toml are generated from finger_sim's
 # option table (finger_sim --list-keys dict|toml): a new option must be in them.

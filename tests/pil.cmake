@@ -24,30 +24,6 @@ if(TARGET fingersmc::pil)
     LIBS fingersmc::pil LABELS "pil")
 endif()
 
-# finger_sim's --scalar and --pil flags without a firmware (refusals, exit 2).
-if(TARGET finger_sim)
-  find_program(FINGERSMC_PIL_CLI_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  if(NOT FINGERSMC_PIL_CLI_PYTHON)
-    find_package(Python3 COMPONENTS Interpreter REQUIRED)
-    set(FINGERSMC_PIL_CLI_PYTHON ${Python3_EXECUTABLE})
-  endif()
-  set(_cli_pil_controllers smc)
-  foreach(pair IN ITEMS "smc-model:model_sliding_mode.hpp" "ctc:computed_torque.hpp" "pid:pid.hpp")
-    string(REPLACE ":" ";" pair "${pair}")
-    list(GET pair 0 _kind)
-    list(GET pair 1 _header)
-    if(EXISTS ${PROJECT_SOURCE_DIR}/include/fingersmc/${_header})
-      list(APPEND _cli_pil_controllers ${_kind})
-    endif()
-  endforeach()
-  string(REPLACE ";" "," _cli_pil_controllers "${_cli_pil_controllers}")
-  add_test(NAME cli_pil
-    COMMAND ${FINGERSMC_PIL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_pil.py
-            --exe $<TARGET_FILE:finger_sim> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_work
-            --group pil --controllers ${_cli_pil_controllers} --source-dir ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli_pil PROPERTIES LABELS "cli;pil" TIMEOUT 300)
-endif()
-
 # ---- the closed-loop driver (host + firmware over the link) -----------------
 if(TARGET fingersmc::pil_sim AND TARGET fingersmc::io)
   add_executable(fingersmc_pil_loop
