@@ -15,8 +15,7 @@ add_library(fingersmc_sim STATIC
   sundials_stepper.cpp
   small_vector_ops.cpp
   cvode_stepper.cpp
-  erk_stepper.cpp
-  erk_fixed_stepper.cpp
+  erk_own_stepper.cpp
   scenario.cpp
   measurement.cpp
   simulation_error.cpp)

@@ -17,9 +17,8 @@ std::unique_ptr<Stepper> makeStepper(const PlantOptions& o, const PlantDynamics&
   switch (o.integrator) {
     case Integrator::cvode:
       return makeCvodeStepper(o, dynamics);
-    case Integrator::erk:
-      if (o.erk_fixed_steps_per_sample > 0) return makeFixedErkStepper(o, dynamics);
-      return makeAdaptiveErkStepper(o, dynamics);
+    case Integrator::erk:  // fixed steps or adaptive, by o.erk_fixed_steps_per_sample
+      return makeOwnErkStepper(o, dynamics);
   }
   throw std::invalid_argument("fingersmc::sim::Plant: unknown integrator " +
                               std::to_string(static_cast<int>(o.integrator)));

@@ -94,11 +94,10 @@ class Stepper {
 /// `dynamics` must outlive the stepper.
 std::unique_ptr<Stepper> makeStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 
-/// The implementations, one per file (cvode_stepper.cpp, erk_stepper.cpp:
-/// ARKODE's adaptive ERKStep, erk_fixed_stepper.cpp: fingersmc's own
-/// fixed-step Dormand-Prince loop); only makeStepper() calls them.
+/// The implementations, one per file (cvode_stepper.cpp, erk_own_stepper.cpp:
+/// fingersmc's own Dormand-Prince loop, fixed-step or adaptive); only
+/// makeStepper() calls them.
 std::unique_ptr<Stepper> makeCvodeStepper(const PlantOptions& o, const PlantDynamics& dynamics);
-std::unique_ptr<Stepper> makeAdaptiveErkStepper(const PlantOptions& o, const PlantDynamics& dynamics);
-std::unique_ptr<Stepper> makeFixedErkStepper(const PlantOptions& o, const PlantDynamics& dynamics);
+std::unique_ptr<Stepper> makeOwnErkStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 
 }  // namespace fingersmc::sim::detail
