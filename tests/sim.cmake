@@ -15,6 +15,11 @@ if(TARGET fingersmc::sim)
     LIBS fingersmc::sim fingersmc::io
     DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LABELS sim)
+  fingersmc_add_test(test_plant_erk_adaptive
+    SOURCES test_plant_erk_adaptive.cpp
+    LIBS fingersmc::sim fingersmc::io
+    DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LABELS sim)
   fingersmc_add_test(test_scenario
     SOURCES test_scenario.cpp
     LIBS fingersmc::sim fingersmc::io

@@ -370,8 +370,8 @@ TEST_CASE("an integrator failure is a SimulationError naming the flag, the time 
     (void)runScenario(o);
     FAIL("expected a SimulationError");
   } catch (const SimulationError& e) {
-    CHECK(e.flagName() == "ARK_TOO_MUCH_WORK");
-    CHECK(std::string(e.what()).find("ERKStep") != std::string::npos);
+    CHECK(e.flagName() == "RK_TOO_MUCH_WORK");
+    CHECK(std::string(e.what()).find("adaptive Dormand-Prince ERK") != std::string::npos);
   }
 }
 

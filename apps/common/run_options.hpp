@@ -138,8 +138,8 @@ Option<T> integratorOption() {
   return choiceOption<T>("integrator", integratorChoices(), member(&RunSettings::integrator))
       .group(Group::plant)
       .summary(
-          "Plant integrator: CVODE (the reference path) or Dormand-Prince ERK, adaptive (ARKODE ERKStep) or "
-          "with --erk-steps N fixed steps (fingersmc's own loop: the fast path)")
+          "Plant integrator: CVODE (the reference path) or Dormand-Prince ERK stepped by fingersmc's own "
+          "loop, adaptive (error-controlled with --rtol and --atol) or with --erk-steps N fixed steps")
       .fields({"plant.integrator"});
 }
 
@@ -176,9 +176,8 @@ Option<T> erkStepsOption() {
       .group(Group::plant)
       .integrators({"erk"})
       .summary(
-          "N fixed, equal Dormand-Prince steps per sample, stepped by fingersmc's own loop, instead of "
-          "ARKODE's adaptive ones (no error control: rtol and atol are not used; docs/performance.md "
-          "compares cost and accuracy)")
+          "N fixed, equal Dormand-Prince steps per sample instead of adaptive ones (no error control: "
+          "rtol and atol are not used; docs/performance.md compares cost and accuracy)")
       .detail("; 0: adaptive")
       .fields({"plant.erk_fixed_steps_per_sample"});
 }

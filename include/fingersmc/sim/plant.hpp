@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The simulated finger (host only): paper eq. (1) integrated between
-// control samples by SUNDIALS CVODE or ARKODE, or by a fixed-step
-// Dormand-Prince loop of fingersmc's own, with the PIP Coulomb friction
+// control samples by SUNDIALS CVODE or by a Dormand-Prince loop of
+// fingersmc's own (adaptive or fixed-step), with the PIP Coulomb friction
 // fault of paper eq. (17) and real stick-slip (spec 3). SUNDIALS stays
 // behind a pimpl: no SUNDIALS type appears in this header.
 #pragma once
@@ -50,10 +50,13 @@ constexpr std::optional<Enum> valueIn(const std::array<NamedValue<Enum>, N>& tab
 /// Which integrator advances the plant between samples.
 enum class Integrator : std::uint8_t {
   cvode,  ///< CVODE (variable order, variable step): the reference path (default)
-  /// The Dormand-Prince 5(4) explicit Runge-Kutta method: adaptive steps
-  /// by ARKODE ERKStep (PlantOptions::erk_fixed_steps_per_sample = 0), or
-  /// N fixed steps per sample stepped by fingersmc itself on a fixed-size
-  /// state (N > 0: the fast path for sweeps).
+  /// The Dormand-Prince 5(4) explicit Runge-Kutta method (SUNDIALS'
+  /// table), stepped by fingersmc itself on a fixed-size state: adaptive
+  /// steps controlled by the embedded 4th-order solution with rtol and
+  /// atol (PlantOptions::erk_fixed_steps_per_sample = 0), or N fixed steps
+  /// per sample (N > 0). It replaced ARKODE's ERKStep, which took more
+  /// steps at the same rtol, at about twice the cost, for no better
+  /// accuracy (docs/performance.md, "The own adaptive step").
   erk,
 };
 
@@ -130,23 +133,25 @@ struct PlantOptions {
   /// (docs/performance.md, "Integrator settings: why the defaults").
   double atol = 1e-9;
   /// Limit of internal steps per sample interval before the integrator
-  /// gives up (SimulationError, CV_TOO_MUCH_WORK / ARK_TOO_MUCH_WORK).
+  /// gives up (SimulationError, CV_TOO_MUCH_WORK / RK_TOO_MUCH_WORK; the
+  /// adaptive ERK counts its rejected steps too).
   /// Default 5000, far above what a sample of the paper scenario needs, so
   /// that only a runaway integration hits it.
   long max_steps_per_sample = 5000;
-  /// Adaptive ERK: start each sample with the previous sample's last step size as
-  /// the initial step (instead of ARKODE's estimate). Default true: it
-  /// saves steps per sample (docs/performance.md, "Integrator settings: why
-  /// the defaults").
+  /// Adaptive ERK: start each segment (sample, or the rest of one after an
+  /// event) with the step the controller proposed at the end of the last
+  /// one, capped to the sample interval, instead of a fresh estimate from
+  /// a small first guess. Default true: a restart from a small step at
+  /// every sample is what made ARKODE's adaptive ERK costly
+  /// (docs/performance.md, "The own adaptive step").
   bool erk_step_hint = true;
   /// ERK only: take N fixed, equal Dormand-Prince steps per sample
   /// interval instead of adaptive ones (a segment cut short by a stick/slip
   /// event or the fault's onset gets ceil(N * length / dt) equal steps, so
   /// every step ends exactly on the sample). 0 (default): adaptive, with
-  /// rtol and atol (ARKODE ERKStep). With N > 0 fingersmc steps SUNDIALS'
-  /// Dormand-Prince table itself on a fixed-size state, without ARKODE's
-  /// per-step and per-restart overhead, and locates the stick/slip events
-  /// on the discrete solution by a bracketed root solve. There is no error
+  /// rtol and atol. Both modes step SUNDIALS' Dormand-Prince table on a
+  /// fixed-size state and locate the stick/slip events on the discrete
+  /// solution by a bracketed root solve. There is no error
   /// control with N > 0: choose N by comparing with an adaptive run. The
   /// fast viscous mode (about -3600 1/s) bounds the useful N from below:
   /// too few steps per sample leave the explicit method's stability region
