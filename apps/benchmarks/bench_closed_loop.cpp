@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The whole closed loop of the paper scenario (spec 7):
-// wall time per simulated second for CVODE and ARKODE ERK at several
+// wall time per simulated second for CVODE and adaptive ERK at several
 // tolerances, with the accuracy each reaches against a CVODE run at rtol
 // 1e-12, and the cost against the sampling rate (250 Hz to 10 kHz).
 //

@@ -55,7 +55,7 @@ enum class Integrator : std::uint8_t {
   /// steps controlled by the embedded 4th-order solution with rtol and
   /// atol (PlantOptions::erk_fixed_steps_per_sample = 0), or N fixed steps
   /// per sample (N > 0). It replaced ARKODE's ERKStep, which took more
-  /// steps at the same rtol, at about twice the cost, for no better
+  /// steps at the same rtol, at two to three times the cost, for no better
   /// accuracy (docs/performance.md, "The own adaptive step").
   erk,
 };
