@@ -19,9 +19,9 @@
 //
 // Both modes avoid ARKODE's per-step overhead (N_Vector kernels, the
 // re-initialization at every sample) and allocate nothing after
-// construction; ARKODE's ERKStep took the same steps at several times the
-// cost (figures: docs/performance.md, "Integrator settings: why the
-// defaults" and "The own adaptive step").
+// construction; ARKODE's ERKStep, which both replaced, cost several times
+// as much per sample (figures: docs/performance.md, "Integrator settings:
+// why the defaults" and "The own adaptive step").
 //
 // Events: at the end of every accepted step the root functions are
 // compared with their values at its start; a crossing in the watched

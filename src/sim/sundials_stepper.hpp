@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What the SUNDIALS steppers share (internal to src/sim/): the context, the
-// serial state vector, the callbacks that hand PlantDynamics to CVODE and
-// ARKODE, and their error texts.
+// The SUNDIALS side of a stepper (internal to src/sim/; CVODE's since the
+// ERK steppers are fingersmc's own): the context, the serial state vector,
+// the callbacks that hand PlantDynamics to the integrator, and its error
+// texts.
 #pragma once
 
 #include <nvector/nvector_serial.h>
@@ -23,7 +24,7 @@ class SundialsStepper : public Stepper {
   const std::string& lastError() const noexcept final { return last_error_; }
   const std::string& lastWarning() const noexcept final { return last_warning_; }
 
-  /// The callbacks of CVODE and ARKODE (the same signatures); user data is
+  /// The callbacks of the SUNDIALS integrator (CVODE's signatures); user data is
   /// the SundialsStepper.
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user);
   static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user);

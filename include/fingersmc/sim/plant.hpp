@@ -140,10 +140,9 @@ struct PlantOptions {
   long max_steps_per_sample = 5000;
   /// Adaptive ERK: start each segment (sample, or the rest of one after an
   /// event) with the step the controller proposed at the end of the last
-  /// one, capped to the sample interval, instead of a fresh estimate from
-  /// a small first guess. Default true: a restart from a small step at
-  /// every sample is what made ARKODE's adaptive ERK costly
-  /// (docs/performance.md, "The own adaptive step").
+  /// one, capped to the sample interval, instead of a fresh estimate.
+  /// Default true: fewer rejected steps and right-hand sides than a fresh
+  /// start at every sample (docs/performance.md, "The own adaptive step").
   bool erk_step_hint = true;
   /// ERK only: take N fixed, equal Dormand-Prince steps per sample
   /// interval instead of adaptive ones (a segment cut short by a stick/slip
