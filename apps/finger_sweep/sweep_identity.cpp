@@ -58,7 +58,7 @@ std::string sweepIdentity(const SweepOptions& o) {
   add(s, "dt", num(o.dt_s));
   add(s, "controller", fingersmc::sim::controllerName(o.controller));
   add(s, "integrator", integratorName(o.integrator));
-  add(s, "rtol", o.rtol ? num(*o.rtol) : "default");
+  add(s, "rtol", num(effectiveRtol(o)));
   add(s, "atol", o.atol ? num(*o.atol) : "default");
   add(s, "erk-steps", std::to_string(o.erk_fixed_steps));
   add(s, "max-angle", cli::maxAngleText(o.divergence.max_abs_angle_rad));

@@ -123,7 +123,10 @@ void addModelRows(cli::OptionTable<SweepOptions>& t) {
                    "times 1 + U(-F, F), independently per link (lengths move the centre of mass and the "
                    "tendon attachment with them)"));
   t.add(cli::integratorOption<SweepOptions>());
-  t.add(cli::rtolOption<SweepOptions>());
+  t.add(cli::rtolOption<SweepOptions>()
+            .defaultText(cli::compactNumber(kSweepErkRtol) + " with adaptive erk, " +
+                         cli::compactNumber(sim::PlantOptions{}.rtol) + " with cvode")
+            .note("finger_sweep's; docs/robustness.md, section 6"));
   t.add(cli::atolOption<SweepOptions>());
   t.add(cli::erkStepsOption<SweepOptions>());
 }
@@ -331,6 +334,12 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     }
   }
   return ParseOutcome::run;
+}
+
+double effectiveRtol(const SweepOptions& o) {
+  if (o.rtol) return *o.rtol;
+  const bool adaptive_erk = o.integrator == sim::Integrator::erk && o.erk_fixed_steps == 0;
+  return adaptive_erk ? kSweepErkRtol : sim::PlantOptions{}.rtol;
 }
 
 }  // namespace finger_sweep

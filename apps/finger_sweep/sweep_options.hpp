@@ -24,8 +24,20 @@ using fingersmc::cli::UsageError;
 
 /// Everything a sweep needs, SI units; defaults: the paper scenario (spec 7)
 /// with +-20 % controller-model error and the paper's fault.
+/// The sweep's relative tolerance for adaptive ERK when --rtol is not
+/// given: the loosest at which every run's maxima stayed within 1e-7 deg
+/// of a tight run of the same draw (docs/robustness.md, section 6). CVODE
+/// keeps sim::PlantOptions' default.
+inline constexpr double kSweepErkRtol = 1e-9;
+
+/// The sweep's own defaults: adaptive ERK at kSweepErkRtol, the fast path
+/// that meets that accuracy; finger_sim keeps the library's (CVODE, the
+/// reference path).
 struct SweepOptions : fingersmc::cli::RunSettings {
-  SweepOptions() { out_path = "finger_sweep.csv"; }
+  SweepOptions() {
+    out_path = "finger_sweep.csv";
+    integrator = fingersmc::sim::Integrator::erk;
+  }
 
   long runs = 100;         ///< number of runs
   long first_run = 0;      ///< index of the first run (to redo one run of a sweep)
@@ -38,6 +50,10 @@ struct SweepOptions : fingersmc::cli::RunSettings {
   bool resume = false;  ///< --resume: continue from the journal next to out_path
   Shard shard{};        ///< --shard K/N: run one slice of the sweep (count 0: all of it)
 };
+
+/// The relative tolerance the runs of `o` integrate with: --rtol, else
+/// kSweepErkRtol for adaptive ERK, else sim::PlantOptions' default.
+double effectiveRtol(const SweepOptions& o);
 
 /// The largest per-run sample count accepted (as finger_sim's).
 inline constexpr long long kMaxSamplesPerRun = 10'000'000;

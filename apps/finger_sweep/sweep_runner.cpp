@@ -29,7 +29,7 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   o.divergence = options.divergence;
   o.controller = options.controller;
   o.plant.integrator = options.integrator;
-  if (options.rtol) o.plant.rtol = *options.rtol;
+  o.plant.rtol = effectiveRtol(options);
   o.plant.erk_fixed_steps_per_sample = options.erk_fixed_steps;
   if (options.atol) o.plant.atol = *options.atol;
 

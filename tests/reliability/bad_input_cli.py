@@ -305,7 +305,8 @@ def finger_sweep_cases():
     for v in ["-1", "100001", "1.5", "nan", "abc", ""]:
         c.append(("sweep --integrator erk --erk-steps %r" % v, "sweep",
                   ["--integrator", "erk", "--erk-steps", v], r"^--erk-steps\b"))
-    c.append(("sweep --erk-steps with cvode", "sweep", ["--erk-steps", "8"], r"^--erk-steps: does not apply"))
+    c.append(("sweep --erk-steps with cvode", "sweep", ["--integrator", "cvode", "--erk-steps", "8"],
+              r"^--erk-steps: does not apply"))
     for flag in ["controller", "integrator"]:
         c.append(("sweep --%s bogus" % flag, "sweep", ["--%s" % flag, "bogus"], r"^--%s: expected one of" % flag))
     c.append(("sweep absurd size: dt 1e-12", "sweep", ["--dt", "1e-12"], r"^--dt: .*samples per run.*limit"))

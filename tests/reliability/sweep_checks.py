@@ -149,10 +149,11 @@ def check_within_bounds(rows):
 
 # The null sweep is the paper scenario: same max errors as finger_sim.
 def check_null_sweep(exe, sim_exe, d):
-    null = sweep(exe, ["--runs", "2", "--model-error", "0", "--integrator", "erk", "--threads", "2", "--quiet"],
+    null = sweep(exe, ["--runs", "2", "--model-error", "0", "--integrator", "erk", "--rtol", "1e-9", "--threads", "2",
+                       "--quiet"],
                  os.path.join(d, "null.csv")).decode()
     nrows = list(csv.DictReader(null.splitlines()))
-    p = subprocess.run([sim_exe, "--integrator", "erk", "--out", os.path.join(d, "trace.csv"),
+    p = subprocess.run([sim_exe, "--integrator", "erk", "--rtol", "1e-9", "--out", os.path.join(d, "trace.csv"),
                         "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     check(p.returncode == 0, "finger_sim runs the paper scenario")
     with open(os.path.join(d, "trace.csv")) as fh:
@@ -168,6 +169,19 @@ def check_null_sweep(exe, sim_exe, d):
     spec = (0.062, 0.188, 0.238)
     check(all(abs(sim_max[j] - spec[j]) < 0.01 for j in range(3)),
           "the paper scenario's max errors are spec 7's 0.062/0.188/0.238 deg to 0.01 deg")
+
+
+# The sweep's own defaults: adaptive ERK at rtol 1e-9 (the loosest at which
+# every run stayed within 1e-7 deg of a tight run, docs/robustness.md), not
+# the library's CVODE at 1e-8 that finger_sim keeps.
+def check_defaults(exe, d):
+    base = ["--runs", "3", "--duration", "0.3", "--seed", "5", "--quiet"]
+    default = sweep(exe, base, os.path.join(d, "default.csv"))
+    explicit = sweep(exe, base + ["--integrator", "erk", "--rtol", "1e-9"], os.path.join(d, "explicit.csv"))
+    looser = sweep(exe, base + ["--integrator", "erk", "--rtol", "1e-8"], os.path.join(d, "looser.csv"))
+    cvode = sweep(exe, base + ["--integrator", "cvode"], os.path.join(d, "cvode.csv"))
+    check(default == explicit, "the default sweep is --integrator erk --rtol 1e-9, byte for byte")
+    check(default != looser and default != cvode, "... and neither erk at 1e-8 nor CVODE")
 
 
 def main():
@@ -187,6 +201,7 @@ def main():
     check_drawn_values(rows, finished)
     check_within_bounds(rows)
     check_null_sweep(exe, os.path.abspath(a.finger_sim), d)
+    check_defaults(exe, d)
 
     shutil.rmtree(d, ignore_errors=True)
     print("\n%d failures" % len(failures))
