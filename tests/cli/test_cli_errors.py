@@ -115,7 +115,8 @@ def failed_and_interrupted_runs(d, before, keep):
     check(open(keep).read() == "earlier result\n", "failed simulation: the earlier trace is untouched")
     # Interrupted run: while it runs, the rows go to a hidden temporary file
     # next to the target; SIGINT removes it and keeps the earlier trace.
-    p = subprocess.Popen([S.EXE, "--duration", "60", "--integrator", "erk", "--quiet"], cwd=d,
+    # Long enough that the fast integrator cannot finish before the signal.
+    p = subprocess.Popen([S.EXE, "--duration", "600", "--integrator", "erk", "--quiet"], cwd=d,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     temp_seen = []
     for _ in range(100):  # up to 5 s for the temporary file to appear
