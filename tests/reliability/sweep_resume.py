@@ -40,9 +40,11 @@ import time
 import zlib
 
 RUNS = 120
-# Short runs with the fast integrator (about 10 ms of CPU each), with the
-# model error and a fault-time range drawn, so that rows differ.
-FLAGS = ["--runs", str(RUNS), "--duration", "0.3", "--integrator", "erk", "--model-error", "0.2",
+# Short runs on CVODE (about 10 ms of CPU each: long enough that a sweep
+# one run from its end is still running when the signal arrives, which the
+# adaptive ERK's 2-3 ms runs were not), with the model error and a
+# fault-time range drawn, so that rows differ.
+FLAGS = ["--runs", str(RUNS), "--duration", "0.3", "--integrator", "cvode", "--model-error", "0.2",
          "--fault-time", "0.1,0.25", "--seed", "11", "--quiet"]
 
 failures = []
