@@ -175,6 +175,21 @@ class OwnErkStepper final : public Stepper {
     if (first_valid_) k_[0] = k_[kStages - 1];
   }
 
+  /// After a step of length h into y_new_: whether a root function
+  /// crossed in it (the event is then located into `event`); otherwise
+  /// g_start moves on to the step's end.
+  bool crossedInStep(double h, double* g_start, double& t_reached_s, SegmentEnd& event) {
+    if (roots_.count == 0) return false;
+    double g_end[kRoots];
+    dyn_.roots(y_new_.data(), g_end);
+    if (anyCrossing(g_start, g_end)) {
+      event = locateRoot(h, g_start, g_end, t_reached_s);
+      return true;
+    }
+    std::copy(g_end, g_end + kRoots, g_start);
+    return false;
+  }
+
   SegmentEnd advanceFixed(double t_stop_s, double& t_reached_s) {
     double g_start[kRoots] = {0.0, 0.0};
     if (roots_.count > 0) dyn_.roots(y_.data(), g_start);
@@ -182,12 +197,8 @@ class OwnErkStepper final : public Stepper {
       const double t_end = i + 1 == n_steps_ ? t_stop_s : t0_ + static_cast<double>(i + 1) * h_;
       const double h = t_end - t_;
       if (!ensureFirstStage() || !step(h, y_new_)) return fail(t_reached_s, "RK_RHSFUNC_FAIL");
-      if (roots_.count > 0) {
-        double g_end[kRoots];
-        dyn_.roots(y_new_.data(), g_end);
-        if (anyCrossing(g_start, g_end)) return locateRoot(h, g_start, g_end, t_reached_s);
-        std::copy(g_end, g_end + kRoots, g_start);
-      }
+      SegmentEnd event;
+      if (crossedInStep(h, g_start, t_reached_s, event)) return event;
       acceptStep(h, t_end);
     }
     t_reached_s = t_;
@@ -256,12 +267,8 @@ class OwnErkStepper final : public Stepper {
       }
       h_proposed_ = std::min(h * (rejected_ ? std::min(factor, 1.0) : factor), h_max_);
       rejected_ = false;
-      if (roots_.count > 0) {
-        double g_end[kRoots];
-        dyn_.roots(y_new_.data(), g_end);
-        if (anyCrossing(g_start, g_end)) return locateRoot(h, g_start, g_end, t_reached_s);
-        std::copy(g_end, g_end + kRoots, g_start);
-      }
+      SegmentEnd event;
+      if (crossedInStep(h, g_start, t_reached_s, event)) return event;
       acceptStep(h, t_end);
     }
     t_reached_s = t_;
