@@ -57,22 +57,7 @@ TEST_CASE("adaptive ERK matches CVODE on every scenario kind, events included") 
     CHECK(r9.stats.stick_events == ref.stats.stick_events);
     CHECK(r9.stats.slip_events == ref.stats.slip_events);
 
-    const auto inputs = plantInputs(ref_o, ref);
-    long ref_roots = 0, own_roots = 0;
-    const auto e_ref = eventTimes(tight(o, 1e-14).plant, ref, inputs, o.dt_s, ref_roots);
-    const auto e_own = eventTimes(adaptiveErk(o, 1e-10).plant, ref, inputs, o.dt_s, own_roots);
-    CHECK(own_roots == ref_roots);
-    REQUIRE(e_own.size() == e_ref.size());
-    for (std::size_t i = 0; i < e_ref.size(); ++i) {
-      INFO("event " << i << " at t = " << e_ref[i].t_s << " s");
-      CHECK(e_own[i].breakaway == e_ref[i].breakaway);
-      CHECK(std::abs(e_own[i].t_s - e_ref[i].t_s) <= (e_ref[i].breakaway ? 2e-12 : 1e-10));
-    }
-    if (o.plant.fault.enabled) {
-      CHECK(!e_ref.empty());
-    } else {
-      CHECK(e_ref.empty());
-    }
+    checkSameEvents(o, ref_o, ref, adaptiveErk(o, 1e-10).plant);
   }
 }
 

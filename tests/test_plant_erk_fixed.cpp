@@ -66,22 +66,7 @@ TEST_CASE("fixed-step ERK matches CVODE on every scenario kind, events included"
     CHECK(r10.stats.stick_events == ref.stats.stick_events);
     CHECK(r10.stats.slip_events == ref.stats.slip_events);
 
-    const auto inputs = plantInputs(ref_o, ref);
-    long ref_roots = 0, fixed_roots = 0;
-    const auto e_ref = eventTimes(tight(o, 1e-14).plant, ref, inputs, o.dt_s, ref_roots);
-    const auto e_fixed = eventTimes(fixedErk(o, kSteps).plant, ref, inputs, o.dt_s, fixed_roots);
-    CHECK(fixed_roots == ref_roots);
-    REQUIRE(e_fixed.size() == e_ref.size());
-    for (std::size_t i = 0; i < e_ref.size(); ++i) {
-      INFO("event " << i << " at t = " << e_ref[i].t_s << " s");
-      CHECK(e_fixed[i].breakaway == e_ref[i].breakaway);
-      CHECK(std::abs(e_fixed[i].t_s - e_ref[i].t_s) <= (e_ref[i].breakaway ? 2e-12 : 1e-10));
-    }
-    if (o.plant.fault.enabled) {
-      CHECK(!e_ref.empty());
-    } else {
-      CHECK(e_ref.empty());
-    }
+    checkSameEvents(o, ref_o, ref, fixedErk(o, kSteps).plant);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <variant>
@@ -82,6 +83,31 @@ inline std::vector<Event> eventTimes(const PlantOptions& po, const ScenarioResul
   }
   root_events = plant.stats().root_events;
   return times;
+}
+
+/// The stick-slip events of `candidate` against CVODE at rtol 1e-14, the
+/// plant replayed with the inputs of the tight run `ref` of scenario `o`
+/// (options `ref_o`): the same root count, each event of the same kind at
+/// the same time (breakaways to 2e-12 s, stops to 1e-10 s: the sliding
+/// PIP's stops are ill-conditioned), and events exactly when the fault is on.
+inline void checkSameEvents(const ScenarioOptions& o, const ScenarioOptions& ref_o, const ScenarioResult& ref,
+                            const PlantOptions& candidate) {
+  const auto inputs = plantInputs(ref_o, ref);
+  long ref_roots = 0, roots = 0;
+  const auto e_ref = eventTimes(tight(o, 1e-14).plant, ref, inputs, o.dt_s, ref_roots);
+  const auto e = eventTimes(candidate, ref, inputs, o.dt_s, roots);
+  CHECK(roots == ref_roots);
+  REQUIRE(e.size() == e_ref.size());
+  for (std::size_t i = 0; i < e_ref.size(); ++i) {
+    INFO("event " << i << " at t = " << e_ref[i].t_s << " s");
+    CHECK(e[i].breakaway == e_ref[i].breakaway);
+    CHECK(std::abs(e[i].t_s - e_ref[i].t_s) <= (e_ref[i].breakaway ? 2e-12 : 1e-10));
+  }
+  if (o.plant.fault.enabled) {
+    CHECK(!e_ref.empty());
+  } else {
+    CHECK(e_ref.empty());
+  }
 }
 
 /// The scenarios of the comparison: every kind the sweep runs (fault or
