@@ -20,6 +20,11 @@ if(TARGET fingersmc::sim)
     LIBS fingersmc::sim fingersmc::io
     DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LABELS sim)
+  fingersmc_add_test(test_plant_etd
+    SOURCES test_plant_etd.cpp
+    LIBS fingersmc::sim fingersmc::io
+    DEFS FINGERSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LABELS sim)
   fingersmc_add_test(test_scenario
     SOURCES test_scenario.cpp
     LIBS fingersmc::sim fingersmc::io

@@ -194,7 +194,7 @@ TEST_CASE("CVODE BDF/Newton agrees with Adams/functional on the paper scenario")
 }
 
 TEST_CASE("a stuck PIP keeps its rate exactly zero while the other joints move", "[stick]") {
-  for (Integrator integ : {Integrator::cvode, Integrator::erk}) {
+  for (Integrator integ : {Integrator::cvode, Integrator::erk, Integrator::etd}) {
     PlantOptions po = faultFromStart(2e-2);  // mu far above any torque below
     po.integrator = integ;
     Plant plant(po);
@@ -223,7 +223,7 @@ TEST_CASE("a stuck PIP keeps its rate exactly zero while the other joints move",
 
 TEST_CASE("a stuck PIP breaks away when the holding torque exceeds mu, towards the sign of -f", "[stick]") {
   const double mu = 1e-3;
-  for (Integrator integ : {Integrator::cvode, Integrator::erk}) {
+  for (Integrator integ : {Integrator::cvode, Integrator::erk, Integrator::etd}) {
     PlantOptions po = faultFromStart(mu);
     po.integrator = integ;
     Plant plant(po);
@@ -261,7 +261,7 @@ TEST_CASE("a stuck PIP breaks away when the holding torque exceeds mu, towards t
 TEST_CASE("stick-slip in the closed loop with a large mu: few events and no step collapse", "[stick]") {
   ScenarioOptions o = defaultScenario(paperReference());
   o.plant.fault.mu_Nm = 3e-3;
-  for (Integrator integ : {Integrator::cvode, Integrator::erk}) {
+  for (Integrator integ : {Integrator::cvode, Integrator::erk, Integrator::etd}) {
     o.plant.integrator = integ;
     const ScenarioResult r = runScenario(o);
     // The PIP sticks at least once and the events stay few: a chattering
@@ -284,9 +284,10 @@ TEST_CASE("stick-slip in the closed loop with a large mu: few events and no step
 }
 
 TEST_CASE("energy balance with the fault: change of T + V equals input work + fault work - viscous loss") {
-  for (Integrator integ : {Integrator::cvode, Integrator::erk}) {
+  for (Integrator integ : {Integrator::cvode, Integrator::erk, Integrator::etd}) {
     PlantOptions po = faultFromStart(4e-4);
     po.integrator = integ;
+    po.etd_steps_per_sample = 16;  // ETD has no tolerance: steps for the 1e-9 below
     po.energy_accounting = true;
     po.rtol = 1e-10;
     po.atol = 1e-13;

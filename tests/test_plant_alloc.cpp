@@ -35,7 +35,7 @@ using namespace fingersmc;
 using namespace fingersmc::sim;
 
 TEST_CASE("Plant::advance allocates nothing per sample, sliding, stuck or fault-free") {
-  // Every stepper: CVODE Adams and BDF, adaptive ERK, fixed-step ERK.
+  // Every stepper: CVODE Adams and BDF, adaptive ERK, fixed-step ERK, ETD.
   const struct {
     Integrator integrator;
     CvodeMethod method;
@@ -43,7 +43,8 @@ TEST_CASE("Plant::advance allocates nothing per sample, sliding, stuck or fault-
   } steppers[] = {{Integrator::cvode, CvodeMethod::adams_functional, 0},
                   {Integrator::cvode, CvodeMethod::bdf_newton, 0},
                   {Integrator::erk, CvodeMethod::adams_functional, 0},
-                  {Integrator::erk, CvodeMethod::adams_functional, 8}};
+                  {Integrator::erk, CvodeMethod::adams_functional, 8},
+                  {Integrator::etd, CvodeMethod::adams_functional, 0}};
   for (const auto& stepper : steppers) {
     PlantOptions po;
     po.integrator = stepper.integrator;

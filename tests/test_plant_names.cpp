@@ -30,6 +30,7 @@ bool isEnumerator(Integrator v) {
   switch (v) {
     case Integrator::cvode:
     case Integrator::erk:
+    case Integrator::etd:
       return true;
   }
   return false;
@@ -103,6 +104,7 @@ TEST_CASE("every enumerator's name round-trips through its one table") {
   // The spellings the CLIs, summaries and config files already use.
   CHECK(std::string(toString(Integrator::cvode)) == "cvode");
   CHECK(std::string(toString(Integrator::erk)) == "erk");
+  CHECK(std::string(toString(Integrator::etd)) == "etd");
   CHECK(std::string(toString(CvodeMethod::adams_functional)) == "adams_functional");
   CHECK(std::string(toString(CvodeMethod::bdf_newton)) == "bdf_newton");
   CHECK(std::string(toString(FrictionModel::exact)) == "exact");

@@ -48,13 +48,17 @@ const PolynomialReference<double>& paperFit() {
   return ref;
 }
 
-/// rtol for the adaptive runs; fixed_steps > 0 selects ERK with that many
-/// fixed steps per sample (PlantOptions::erk_fixed_steps_per_sample).
+/// rtol for the adaptive runs; fixed_steps > 0 selects that many fixed
+/// steps per sample: ERK's PlantOptions::erk_fixed_steps_per_sample, or
+/// ETD's etd_steps_per_sample.
 sim::ScenarioOptions scenario(Integrator integrator, double rtol, double dt_s, int fixed_steps = 0) {
   sim::ScenarioOptions o = sim::defaultScenario(paperFit());
   o.plant.integrator = integrator;
   o.plant.rtol = rtol;
-  o.plant.erk_fixed_steps_per_sample = fixed_steps;
+  if (integrator == Integrator::etd)
+    o.plant.etd_steps_per_sample = fixed_steps;
+  else
+    o.plant.erk_fixed_steps_per_sample = fixed_steps;
   o.dt_s = dt_s;
   return o;
 }
@@ -171,6 +175,14 @@ void registerAll() {
     char name[96];
     std::snprintf(name, sizeof name, "BM_closedLoop/erk-fixed/steps:%d/rate_Hz:1000", n);
     benchmark::RegisterBenchmark(name, BM_closedLoop, Integrator::erk, 1e-8, 1e-3, n)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  // The exponential integrator with N steps per sample, at 1 kHz.
+  for (int n : {1, 2, 3, 4, 6}) {
+    char name[96];
+    std::snprintf(name, sizeof name, "BM_closedLoop/etd/steps:%d/rate_Hz:1000", n);
+    benchmark::RegisterBenchmark(name, BM_closedLoop, Integrator::etd, 1e-8, 1e-3, n)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }

@@ -31,7 +31,8 @@ struct RunSettings {
   std::optional<double> rtol;  ///< empty: sim::PlantOptions' default
   std::optional<double> atol;  ///< empty: sim::PlantOptions' default
   int erk_fixed_steps = sim::PlantOptions{}.erk_fixed_steps_per_sample;  ///< 0: adaptive
-  bool fault_enabled = true;                                             ///< false with --no-fault
+  int etd_steps = sim::PlantOptions{}.etd_steps_per_sample;
+  bool fault_enabled = true;            ///< false with --no-fault
   sim::DivergenceOptions divergence{};  ///< when a run counts as diverged and stops
   bool quiet = false;                   ///< no summary
 };
@@ -138,8 +139,10 @@ Option<T> integratorOption() {
   return choiceOption<T>("integrator", integratorChoices(), member(&RunSettings::integrator))
       .group(Group::plant)
       .summary(
-          "Plant integrator: CVODE (the reference path) or Dormand-Prince ERK stepped by fingersmc's own "
-          "loop, adaptive (error-controlled with --rtol and --atol) or with --erk-steps N fixed steps")
+          "Plant integrator: CVODE (the reference path); Dormand-Prince ERK stepped by fingersmc's own "
+          "loop, adaptive (error-controlled with --rtol and --atol) or with --erk-steps N fixed steps; or "
+          "the exponential ETDRK4, which integrates the fast viscous mode exactly, with --etd-steps N fixed "
+          "steps")
       .fields({"plant.integrator"});
 }
 
@@ -180,6 +183,17 @@ Option<T> erkStepsOption() {
           "rtol and atol are not used; docs/performance.md compares cost and accuracy)")
       .detail("; 0: adaptive")
       .fields({"plant.erk_fixed_steps_per_sample"});
+}
+
+template <class T>
+Option<T> etdStepsOption() {
+  return wholeOption<T>("etd-steps", "N", member(&RunSettings::etd_steps), 1, sim::kMaxErkFixedStepsPerSample)
+      .group(Group::plant)
+      .integrators({"etd"})
+      .summary(
+          "N fixed, equal exponential steps per sample (no error control: rtol and atol are not used; "
+          "the error falls as 1/N^4; docs/performance.md compares cost and accuracy)")
+      .fields({"plant.etd_steps_per_sample"});
 }
 
 template <class T>

@@ -26,6 +26,7 @@ sim::ScenarioOptions scenarioOf(const CliOptions& c,
   if (c.rtol) o.plant.rtol = *c.rtol;
   if (c.atol) o.plant.atol = *c.atol;
   o.plant.erk_fixed_steps_per_sample = c.erk_fixed_steps;
+  o.plant.etd_steps_per_sample = c.etd_steps;
   o.plant.fault.enabled = c.fault_enabled;
   o.plant.fault.mu_Nm = c.fault_mu_Nm;
   o.plant.fault.time_s = c.fault_time_s;

@@ -134,6 +134,7 @@ void addPlantRows(cli::OptionTable<CliOptions>& t) {
   t.add(cli::rtolOption<CliOptions>());
   t.add(cli::atolOption<CliOptions>());
   t.add(cli::erkStepsOption<CliOptions>());
+  t.add(cli::etdStepsOption<CliOptions>());
   t.add(gravityOption());
 }
 

@@ -99,10 +99,11 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
   os << "  gains      ";
   printGains(os, o.controller);
   os << ", model scale " << fmt("%g", c.model_scale) << "\n";
-  const std::string accuracy =
-      o.plant.erk_fixed_steps_per_sample > 0
-          ? std::to_string(o.plant.erk_fixed_steps_per_sample) + " fixed steps per sample"
-          : "rtol " + fmt("%g", o.plant.rtol) + ", atol " + fmt("%g", o.plant.atol);
+  std::string accuracy = "rtol " + fmt("%g", o.plant.rtol) + ", atol " + fmt("%g", o.plant.atol);
+  if (o.plant.integrator == fingersmc::sim::Integrator::etd)
+    accuracy = std::to_string(o.plant.etd_steps_per_sample) + " exponential steps per sample";
+  else if (o.plant.erk_fixed_steps_per_sample > 0)
+    accuracy = std::to_string(o.plant.erk_fixed_steps_per_sample) + " fixed steps per sample";
   os << "  run        " << fmt("%g", result.simulated_time_s) << " s at dt " << fmt("%g", o.dt_s) << " s, "
      << accuracy << ", gravity " << fmt("%g", o.plant.params.gravity_mps2(0)) << ","
      << fmt("%g", o.plant.params.gravity_mps2(1)) << " m/s^2: " << facts.rows_written << " rows -> "

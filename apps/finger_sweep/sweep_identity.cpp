@@ -61,6 +61,7 @@ std::string sweepIdentity(const SweepOptions& o) {
   add(s, "rtol", num(effectiveRtol(o)));
   add(s, "atol", o.atol ? num(*o.atol) : "default");
   add(s, "erk-steps", std::to_string(o.erk_fixed_steps));
+  add(s, "etd-steps", std::to_string(o.etd_steps));
   add(s, "max-angle", cli::maxAngleText(o.divergence.max_abs_angle_rad));
   add(s, "max-faults", std::to_string(o.divergence.max_consecutive_faults));
   add(s, "model-error", num(r.model_error_fraction));

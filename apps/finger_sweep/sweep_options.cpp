@@ -129,6 +129,7 @@ void addModelRows(cli::OptionTable<SweepOptions>& t) {
             .note("finger_sweep's; docs/robustness.md, section 6"));
   t.add(cli::atolOption<SweepOptions>());
   t.add(cli::erkStepsOption<SweepOptions>());
+  t.add(cli::etdStepsOption<SweepOptions>());
 }
 
 void addDrawRows(cli::OptionTable<SweepOptions>& t) {
@@ -277,7 +278,7 @@ void checkSweepSize(const SweepOptions& out, const RawValues& raw) {
       << kMaxSamplesPerRun << " samples";
     failFlag(len_flag, m.str());
   }
-  const double cost = out.integrator == sim::Integrator::erk ? kSampleCostErk_s : kSampleCostCvode_s;
+  const double cost = sampleCost_s(out.integrator);
   const long runs_here = runsOfProcess(out.first_run, out.runs, out.shard).count;
   const double hours = static_cast<double>(runs_here) * (per_run + 1.0) * cost / out.threads / 3600.0;
   if (hours > kMaxEstimatedHours) {
@@ -334,6 +335,18 @@ ParseOutcome parseCommandLine(int argc, const char* const* argv, SweepOptions& o
     }
   }
   return ParseOutcome::run;
+}
+
+double sampleCost_s(sim::Integrator integrator) {
+  switch (integrator) {
+    case sim::Integrator::cvode:
+      return kSampleCostCvode_s;
+    case sim::Integrator::erk:
+      return kSampleCostErk_s;
+    case sim::Integrator::etd:
+      return kSampleCostEtd_s;
+  }
+  return kSampleCostCvode_s;
 }
 
 double effectiveRtol(const SweepOptions& o) {

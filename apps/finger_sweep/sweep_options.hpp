@@ -60,8 +60,12 @@ inline constexpr long long kMaxSamplesPerRun = 10'000'000;
 /// Upper estimates of the cost of one control sample on one thread [s],
 /// for the refusal of a sweep that would run for days (the measured costs
 /// are in docs/performance.md).
+inline constexpr double kSampleCostEtd_s = 8e-6;
 inline constexpr double kSampleCostErk_s = 20e-6;
 inline constexpr double kSampleCostCvode_s = 40e-6;
+
+/// The upper estimate above for one integrator.
+double sampleCost_s(fingersmc::sim::Integrator integrator);
 /// A sweep estimated to take longer than this is refused with the estimate
 /// (split it with --shard) rather than left to run silently [h].
 inline constexpr double kMaxEstimatedHours = 24.0;

@@ -31,6 +31,7 @@ sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
   o.plant.integrator = options.integrator;
   o.plant.rtol = effectiveRtol(options);
   o.plant.erk_fixed_steps_per_sample = options.erk_fixed_steps;
+  o.plant.etd_steps_per_sample = options.etd_steps;
   if (options.atol) o.plant.atol = *options.atol;
 
   o.plant.fault.enabled = options.fault_enabled;

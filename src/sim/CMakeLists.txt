@@ -16,6 +16,7 @@ add_library(fingersmc_sim STATIC
   small_vector_ops.cpp
   cvode_stepper.cpp
   erk_own_stepper.cpp
+  etd_stepper.cpp
   scenario.cpp
   measurement.cpp
   simulation_error.cpp)

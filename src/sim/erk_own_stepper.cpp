@@ -23,13 +23,9 @@
 // as much per sample (figures: docs/performance.md, "Integrator settings:
 // why the defaults" and "The own adaptive step").
 //
-// Events: at the end of every accepted step the root functions are
-// compared with their values at its start; a crossing in the watched
-// direction is located by a bracketed root solve (Illinois) in which each
-// trial point re-takes the step from its start with the shorter length.
-// The event time is therefore that of the discrete solution itself, to
-// the resolution of double, with no interpolant's error added; it costs
-// one step (the stages after the first) per trial, and events are rare.
+// Events: located on the discrete solution of the step that crossed
+// (discrete_events.hpp), each trial re-taking the step from its start with
+// the shorter length; a trial costs the stages after the first.
 #include <cstdio>  // FILE, used by arkode_butcher.h without including it
 
 #include <arkode/arkode_butcher_erk.h>
@@ -40,13 +36,13 @@
 #include <limits>
 #include <string>
 
+#include "discrete_events.hpp"
 #include "stepper.hpp"
 
 namespace fingersmc::sim::detail {
 namespace {
 
-constexpr int kStages = 7;               // Dormand-Prince 5(4)
-constexpr int kMaxRootIterations = 200;  // Illinois needs far fewer; a guard against a stalled bracket
+constexpr int kStages = 7;  // Dormand-Prince 5(4)
 // The step-size controller (adaptive mode): safety factor, the exponent
 // 1/(q+1) of the embedded order q = 4, and the bounds of one change.
 constexpr double kSafety = 0.9;
@@ -122,10 +118,9 @@ class OwnErkStepper final : public Stepper {
       if (!carry_step_) h_proposed_ = 0.0;
       rejected_ = false;
     }
-    roots_ = r.roots;
+    events_.start(r.roots);
     first_valid_ = false;  // the plant may have changed the state or the phase
     counters_ = SegmentCounters{};
-    found_[0] = found_[1] = 0;
   }
 
   SegmentEnd advance(double t_stop_s, double& t_reached_s) override {
@@ -135,7 +130,7 @@ class OwnErkStepper final : public Stepper {
 
   double internalTime() override { return t_; }
 
-  void rootsFound(int (&found)[kRoots]) override { std::copy(found_, found_ + kRoots, found); }
+  void rootsFound(int (&found)[kRoots]) override { events_.found(found); }
 
   SegmentCounters counters() override { return counters_; }
 
@@ -179,10 +174,10 @@ class OwnErkStepper final : public Stepper {
   /// crossed in it (the event is then located into `event`); otherwise
   /// g_start moves on to the step's end.
   bool crossedInStep(double h, double* g_start, double& t_reached_s, SegmentEnd& event) {
-    if (roots_.count == 0) return false;
+    if (!events_.watching()) return false;
     double g_end[kRoots];
     dyn_.roots(y_new_.data(), g_end);
-    if (anyCrossing(g_start, g_end)) {
+    if (events_.anyCrossing(g_start, g_end)) {
       event = locateRoot(h, g_start, g_end, t_reached_s);
       return true;
     }
@@ -192,7 +187,7 @@ class OwnErkStepper final : public Stepper {
 
   SegmentEnd advanceFixed(double t_stop_s, double& t_reached_s) {
     double g_start[kRoots] = {0.0, 0.0};
-    if (roots_.count > 0) dyn_.roots(y_.data(), g_start);
+    if (events_.watching()) dyn_.roots(y_.data(), g_start);
     for (long i = 0; i < n_steps_; ++i) {
       const double t_end = i + 1 == n_steps_ ? t_stop_s : t0_ + static_cast<double>(i + 1) * h_;
       const double h = t_end - t_;
@@ -243,7 +238,7 @@ class OwnErkStepper final : public Stepper {
 
   SegmentEnd advanceAdaptive(double t_stop_s, double& t_reached_s) {
     double g_start[kRoots] = {0.0, 0.0};
-    if (roots_.count > 0) dyn_.roots(y_.data(), g_start);
+    if (events_.watching()) dyn_.roots(y_.data(), g_start);
     long attempts = 0;
     while (t_ < t_stop_s) {
       if (++attempts > max_attempts_) return fail(t_reached_s, "RK_TOO_MUCH_WORK");
@@ -295,64 +290,20 @@ class OwnErkStepper final : public Stepper {
     return true;  // a non-finite state is the plant's to report
   }
 
-  /// Whether g crossed zero in the watched direction between a and b (a
-  /// root function that starts at exactly zero, as th2' right after a
-  /// stop, has not crossed yet).
-  bool crossed(int i, double a, double b) const noexcept {
-    const int dir = roots_.direction[i];
-    const bool falling = a > 0.0 && b <= 0.0;
-    const bool rising = a < 0.0 && b >= 0.0;
-    return (dir <= 0 && falling) || (dir >= 0 && rising);
-  }
-
-  bool anyCrossing(const double* g0, const double* g1) const noexcept {
-    for (int i = 0; i < roots_.count; ++i)
-      if (crossed(i, g0[i], g1[i])) return true;
-    return false;
-  }
-
-  /// Root function i after a step of length s from y_ (into y_new_).
-  double rootAfter(int i, double s) {
-    if (!step(s, y_new_)) return std::numeric_limits<double>::quiet_NaN();
-    double g[kRoots];
-    dyn_.roots(y_new_.data(), g);
-    return g[i];
-  }
-
-  /// The earliest crossing in (0, h]: Illinois on each crossing function,
-  /// bracket [lo, hi] with g(lo) on the start's side; the state is left at
-  /// hi (just past the event, on the crossed side, as CVODE and ARKODE do).
+  /// The event in the step of length h from y_ that crossed (g0, g1: the
+  /// root functions at its ends); the state is left just past it.
   SegmentEnd locateRoot(double h, const double* g0, const double* g1, double& t_reached_s) {
-    const double tol = 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_ + h));
-    double s_event = h;
-    for (int i = 0; i < roots_.count; ++i) {
-      if (!crossed(i, g0[i], g1[i])) continue;
-      double lo = 0.0, g_lo = g0[i], hi = h, g_hi = g1[i];
-      int side = 0;
-      for (int it = 0; it < kMaxRootIterations && hi - lo > tol; ++it) {
-        double s = hi - g_hi * (hi - lo) / (g_hi - g_lo);
-        if (!(s > lo && s < hi)) s = 0.5 * (lo + hi);
-        const double g = rootAfter(i, s);
-        if (std::isnan(g)) return fail(t_reached_s, "RK_RHSFUNC_FAIL");
-        if (crossed(i, g0[i], g)) {
-          hi = s;
-          g_hi = g;
-          if (side == 1) g_lo *= 0.5;  // Illinois: the stale end's value halved
-          side = 1;
-        } else {
-          lo = s;
-          g_lo = g;
-          if (side == -1) g_hi *= 0.5;
-          side = -1;
-        }
-      }
-      s_event = std::min(s_event, hi);
-    }
-    // The state at the event, and which functions have crossed there.
+    auto root_after = [this](int i, double s) {
+      if (!step(s, y_new_)) return std::numeric_limits<double>::quiet_NaN();
+      double g[kRoots];
+      dyn_.roots(y_new_.data(), g);
+      return g[i];
+    };
+    const double s_event = events_.earliest(h, t_ + h, g0, g1, root_after);
+    if (std::isnan(s_event) || !step(s_event, y_new_)) return fail(t_reached_s, "RK_RHSFUNC_FAIL");
     double g[kRoots] = {0.0, 0.0};
-    if (!step(s_event, y_new_)) return fail(t_reached_s, "RK_RHSFUNC_FAIL");
     dyn_.roots(y_new_.data(), g);
-    for (int i = 0; i < kRoots; ++i) found_[i] = i < roots_.count && crossed(i, g0[i], g[i]) ? 1 : 0;
+    events_.record(g0, g);
     acceptStep(s_event, t_ + s_event);
     first_valid_ = false;  // the plant restarts at the event
     t_reached_s = t_;
@@ -374,9 +325,8 @@ class OwnErkStepper final : public Stepper {
   double h_proposed_ = 0.0;  // adaptive: the next step (0: none yet)
   double h_max_ = 0.0;       // adaptive: the longest step (the sample interval)
   bool rejected_ = false;    // adaptive: the last try was rejected
-  RootSetup roots_{};
+  DiscreteEvents events_;
   SegmentCounters counters_{};
-  int found_[kRoots] = {0, 0};
   std::string flag_name_;
   std::string none_;
 };

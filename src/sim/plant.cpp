@@ -85,6 +85,12 @@ ValidationReport PlantOptions::validate(const PlantOptions& o) {
   if (o.erk_fixed_steps_per_sample > 0 && o.integrator != Integrator::erk)
     r.add("erk_fixed_steps_per_sample", -1, "applies to the erk integrator only",
           static_cast<double>(o.erk_fixed_steps_per_sample));
+  if (o.etd_steps_per_sample < 1 || o.etd_steps_per_sample > kMaxErkFixedStepsPerSample)
+    r.add("etd_steps_per_sample", -1, "must be between 1 and 100000",
+          static_cast<double>(o.etd_steps_per_sample));
+  if (o.integrator == Integrator::etd && o.etd_steps_per_sample > o.max_steps_per_sample)
+    r.add("etd_steps_per_sample", -1, "must not exceed max_steps_per_sample",
+          static_cast<double>(o.etd_steps_per_sample));
   if (!std::isfinite(o.fault.mu_Nm) || o.fault.mu_Nm < 0.0)
     r.add("fault.mu_Nm", -1, "must be finite and not negative", o.fault.mu_Nm);
   if (!std::isfinite(o.fault.time_s)) r.add("fault.time_s", -1, "must be finite", o.fault.time_s);

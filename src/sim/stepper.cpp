@@ -19,6 +19,8 @@ std::unique_ptr<Stepper> makeStepper(const PlantOptions& o, const PlantDynamics&
       return makeCvodeStepper(o, dynamics);
     case Integrator::erk:  // fixed steps or adaptive, by o.erk_fixed_steps_per_sample
       return makeOwnErkStepper(o, dynamics);
+    case Integrator::etd:
+      return makeEtdStepper(o, dynamics);
   }
   throw std::invalid_argument("fingersmc::sim::Plant: unknown integrator " +
                               std::to_string(static_cast<int>(o.integrator)));

@@ -95,9 +95,11 @@ class Stepper {
 std::unique_ptr<Stepper> makeStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 
 /// The implementations, one per file (cvode_stepper.cpp, erk_own_stepper.cpp:
-/// fingersmc's own Dormand-Prince loop, fixed-step or adaptive); only
+/// fingersmc's own Dormand-Prince loop, fixed-step or adaptive;
+/// etd_stepper.cpp: the exponential ETDRK4 loop); only
 /// makeStepper() calls them.
 std::unique_ptr<Stepper> makeCvodeStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 std::unique_ptr<Stepper> makeOwnErkStepper(const PlantOptions& o, const PlantDynamics& dynamics);
+std::unique_ptr<Stepper> makeEtdStepper(const PlantOptions& o, const PlantDynamics& dynamics);
 
 }  // namespace fingersmc::sim::detail

@@ -151,6 +151,19 @@ def effects_of_plant_and_output(b, controllers):
         n = int(next(ln for ln in out.splitlines() if ln.startswith("solver:")).split()[1])
         check(8 * 960 <= n <= 8 * 960 + 40, f"--erk-steps 8: 8 steps per sample ({n} steps for 960 samples)")
         check("8 fixed steps per sample" in out, "--erk-steps 8: the summary says so")
+    # --integrator etd: 3 exponential steps per sample by default, --etd-steps
+    # 6 twice as many, angles as cvode's (1e-6 rad, as above).
+    for args, n_per in (([], 3), (["--etd-steps", "6"], 6)):
+        d = fresh_dir("eff_etd")
+        rc, out, _ = run(["--integrator", "etd"] + args, cwd=d, expect=0)
+        if rc != 0:
+            continue
+        c = read_trace(os.path.join(d, "finger_sim.csv"))[2]
+        worst = max(abs(c[f"theta_{j}"][k] - b[f"theta_{j}"][k]) for j in (1, 2, 3) for k in range(len(c["t"])))
+        check(worst < 1e-6, f"--integrator etd {args}: angles agree with cvode (worst {worst:.3g} rad)")
+        n = int(next(ln for ln in out.splitlines() if ln.startswith("solver:")).split()[1])
+        check(n_per * 960 <= n <= n_per * 960 + 40, f"--integrator etd {args}: {n_per} steps per sample ({n} steps)")
+        check(f"{n_per} exponential steps per sample" in out, f"--integrator etd {args}: the summary says so")
     # --rtol / --atol reach the integrator: looser tolerance, fewer steps.
     def steps(args):
         _, out, _ = run(list(args) + ["--out", os.path.join(fresh_dir("eff_tol"), "t.csv")], expect=0)

@@ -17,7 +17,7 @@ def group_help():
     rc, out, err = run(["--help"], expect=0)
     flags = ["--reference", "--out", "--duration", "--dt", "--lambda", "--gamma", "--filter-tau", "--fault-mu",
              "--fault-time", "--no-fault", "--friction", "--init-ueq", "--model-scale", "--gravity", "--controller",
-             "--integrator", "--rtol", "--atol", "--erk-steps", "--boundary-layer", "--ctc-kp", "--ctc-kd", "--pid-kp", "--pid-ki",
+             "--integrator", "--rtol", "--atol", "--erk-steps", "--etd-steps", "--boundary-layer", "--ctc-kp", "--ctc-kd", "--pid-kp", "--pid-ki",
              "--pid-kd", "--pid-integral-limit", "--pid-no-gravity-ff",
              "--config", "--fit-order", "--quiet", "--version", "--help"]
     for f in flags:

@@ -131,14 +131,19 @@ def sim_numeric_flag_cases():
     return c
 
 
-# --erk-steps: bad counts with the explicit integrator, and the flag given
-# to an integrator it does not apply to.
+# --erk-steps and --etd-steps: bad counts with their own integrator, and
+# the flag given to an integrator it does not apply to.
 def sim_erk_steps_cases():
     c = []
     for v in ["-1", "100001", "1.5", "nan", "abc", ""]:
         c.append(("--integrator erk --erk-steps %r" % v, "sim", ["--integrator", "erk", "--erk-steps", v],
                   r"^--erk-steps\b"))
     c.append(("--erk-steps with cvode", "sim", ["--erk-steps", "8"], r"^--erk-steps: does not apply"))
+    for v in ["0", "-1", "100001", "1.5", "nan", ""]:
+        c.append(("--integrator etd --etd-steps %r" % v, "sim", ["--integrator", "etd", "--etd-steps", v],
+                  r"^--etd-steps\b"))
+    c.append(("--etd-steps with erk", "sim", ["--integrator", "erk", "--etd-steps", "4"],
+              r"^--etd-steps: does not apply"))
     return c
 
 
@@ -307,6 +312,8 @@ def finger_sweep_cases():
                   ["--integrator", "erk", "--erk-steps", v], r"^--erk-steps\b"))
     c.append(("sweep --erk-steps with cvode", "sweep", ["--integrator", "cvode", "--erk-steps", "8"],
               r"^--erk-steps: does not apply"))
+    c.append(("sweep --etd-steps 0", "sweep", ["--integrator", "etd", "--etd-steps", "0"], r"^--etd-steps\b"))
+    c.append(("sweep --etd-steps with erk", "sweep", ["--etd-steps", "4"], r"^--etd-steps: does not apply"))
     for flag in ["controller", "integrator"]:
         c.append(("sweep --%s bogus" % flag, "sweep", ["--%s" % flag, "bogus"], r"^--%s: expected one of" % flag))
     c.append(("sweep absurd size: dt 1e-12", "sweep", ["--dt", "1e-12"], r"^--dt: .*samples per run.*limit"))

@@ -58,11 +58,21 @@ enum class Integrator : std::uint8_t {
   /// steps at the same rtol, at two to three times the cost, for no better
   /// accuracy (docs/performance.md, "The own adaptive step").
   erk,
+  /// An exponential integrator: Cox and Matthews' fourth-order ETDRK4,
+  /// stepped by fingersmc with PlantOptions::etd_steps_per_sample fixed
+  /// steps per sample. It integrates the fast linear viscous mode exactly
+  /// (the matrix exponential of -M^-1 B, frozen at each segment's start)
+  /// and only the slow rest explicitly, so it needs far fewer steps than
+  /// an explicit method for the same accuracy (docs/performance.md, "The
+  /// exponential integrator"). No error control: the step count is the
+  /// accuracy setting.
+  etd,
 };
 
-inline constexpr std::array<NamedValue<Integrator>, 2> kIntegratorNames{{
+inline constexpr std::array<NamedValue<Integrator>, 3> kIntegratorNames{{
     {Integrator::cvode, "cvode"},
     {Integrator::erk, "erk"},
+    {Integrator::etd, "etd"},
 }};
 
 /// CVODE's linear multistep method and nonlinear solver.
@@ -158,6 +168,13 @@ struct PlantOptions {
   /// settings: why the defaults"). At most kMaxErkFixedStepsPerSample and
   /// at most max_steps_per_sample.
   int erk_fixed_steps_per_sample = 0;
+  /// ETD only: the number of fixed, equal steps per sample interval (a
+  /// segment cut short by an event or the fault's onset gets
+  /// ceil(N * length / dt) of them, as with fixed-step ERK). Default 3
+  /// (accuracy and cost against N: docs/performance.md, "The exponential
+  /// integrator"). Between 1 and kMaxErkFixedStepsPerSample, and with
+  /// ETD at most max_steps_per_sample.
+  int etd_steps_per_sample = 3;
   /// CVODE: the same hint. Default false: CVODE restarts at order 1, and a
   /// step sized for the end of the previous sample's higher order is too
   /// long for order 1, so the hint costs nonlinear failures and right-hand

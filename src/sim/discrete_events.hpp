@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Event location on the discrete solution of a one-step method (internal
+// to src/sim/), shared by fingersmc's own steppers: at the end of every
+// step the root functions are compared with their values at its start; a
+// crossing in the watched direction is located by a bracketed root solve
+// (Illinois) in which each trial point re-takes the step from its start
+// with the shorter length. The event time is therefore that of the
+// discrete solution itself, to the resolution of double, with no
+// interpolant's error added; it costs one step per trial, and events are
+// rare.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "plant_dynamics.hpp"
+
+namespace fingersmc::sim::detail {
+
+class DiscreteEvents {
+ public:
+  /// A new segment with the root functions r.
+  void start(const RootSetup& r) noexcept {
+    roots_ = r;
+    found_[0] = found_[1] = 0;
+  }
+
+  bool watching() const noexcept { return roots_.count > 0; }
+
+  /// Whether g crossed zero in the watched direction between a and b (a
+  /// root function that starts at exactly zero, as th2' right after a
+  /// stop, has not crossed yet).
+  bool crossed(int i, double a, double b) const noexcept {
+    const int dir = roots_.direction[i];
+    const bool falling = a > 0.0 && b <= 0.0;
+    const bool rising = a < 0.0 && b >= 0.0;
+    return (dir <= 0 && falling) || (dir >= 0 && rising);
+  }
+
+  bool anyCrossing(const double* g0, const double* g1) const noexcept {
+    for (int i = 0; i < roots_.count; ++i)
+      if (crossed(i, g0[i], g1[i])) return true;
+    return false;
+  }
+
+  /// The earliest crossing in (0, h] of a step that ends at t_end, g0 and
+  /// g1 the root functions at its ends; root_after(i, s) is function i
+  /// after a step of length s from the same start (NaN: the step failed).
+  /// Illinois on each crossing function, bracket [lo, hi] with g(lo) on
+  /// the start's side; returns hi (just past the event, on the crossed
+  /// side, as CVODE and ARKODE do), or NaN if a trial step failed.
+  template <class RootAfter>
+  double earliest(double h, double t_end, const double* g0, const double* g1, RootAfter&& root_after) const {
+    const double tol = 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_end));
+    double s_event = h;
+    for (int i = 0; i < roots_.count; ++i) {
+      if (!crossed(i, g0[i], g1[i])) continue;
+      double lo = 0.0, g_lo = g0[i], hi = h, g_hi = g1[i];
+      int side = 0;
+      for (int it = 0; it < kMaxRootIterations && hi - lo > tol; ++it) {
+        double s = hi - g_hi * (hi - lo) / (g_hi - g_lo);
+        if (!(s > lo && s < hi)) s = 0.5 * (lo + hi);
+        const double g = root_after(i, s);
+        if (std::isnan(g)) return std::numeric_limits<double>::quiet_NaN();
+        if (crossed(i, g0[i], g)) {
+          hi = s;
+          g_hi = g;
+          if (side == 1) g_lo *= 0.5;  // Illinois: the stale end's value halved
+          side = 1;
+        } else {
+          lo = s;
+          g_lo = g;
+          if (side == -1) g_hi *= 0.5;
+          side = -1;
+        }
+      }
+      s_event = std::min(s_event, hi);
+    }
+    return s_event;
+  }
+
+  /// Which functions have crossed at the event (g: their values there).
+  void record(const double* g0, const double* g) noexcept {
+    for (int i = 0; i < kRoots; ++i) found_[i] = i < roots_.count && crossed(i, g0[i], g[i]) ? 1 : 0;
+  }
+
+  void found(int (&out)[kRoots]) const noexcept { std::copy(found_, found_ + kRoots, out); }
+
+ private:
+  static constexpr int kMaxRootIterations =
+      200;  // Illinois needs far fewer; a guard against a stalled bracket
+  RootSetup roots_{};
+  int found_[kRoots] = {0, 0};
+};
+
+}  // namespace fingersmc::sim::detail

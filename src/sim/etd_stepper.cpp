@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// fingersmc's exponential integrator (Integrator::etd): Cox and
+// Matthews' fourth-order exponential time differencing Runge-Kutta
+// method (ETDRK4, J. Comput. Phys. 176, 2002) with N fixed, equal steps
+// per sample (PlantOptions::etd_steps_per_sample).
+//
+// Why: the finger's fastest motion is linear. The viscous friction
+// -M(th)^-1 B th' decays in a fraction of a millisecond (eigenvalues of
+// M^-1 B near 2400-3600 1/s on the paper's finger), and the sampled input
+// restarts that transient at every sample. An explicit method resolves
+// the transient with short steps (docs/performance.md, "Where the
+// adaptive step's time goes"); an exponential one integrates it exactly.
+//
+// The split: y' = L y + N(y), y = (th, th', energies), with the linear
+// part L = [[0, I], [0, -A]] and A = M(th0)^-1 B frozen at a recent
+// segment start th0 (kRelinearizeRad), in the phase of the segment (a stuck PIP is
+// left out of both: A = M_ff^-1 B_ff over the free joints f, as the
+// constrained dynamics of spec 3). N = f - L y is the rest: gravity, the
+// input, Coriolis, the fault torque, and the change of M^-1 B within the
+// segment, all slow. Any A makes the split exact; the closer A is to the
+// viscous Jacobian, the smaller and smoother N is.
+//
+// The matrix functions phi_k(-tau A) come from one eigen-decomposition
+// per segment: A = M^-1 B is similar to the symmetric K = L^-1 B L^-T
+// (M = L L^T), K = Q D Q^T, so A = V D V^-1 with V = L^-T Q, and
+// phi_k(-tau A) = V phi_k(-tau D) V^-1 on the eigenvalues. A is then
+// taken as V D V^-1 itself, so that L and its phi-functions are exactly
+// consistent, whatever the decomposition's rounding. For the block L,
+// phi_k(tau L) = [[I/k!, tau phi_(k+1)(-tau A)], [0, phi_k(-tau A)]], and
+// the energy states (zero rows of L) see the scalars 1/k!: for them the
+// method is the classical fourth-order Runge-Kutta quadrature.
+//
+// Events: located on the discrete solution as in the own ERK loop: a
+// bracketed root solve in which each trial re-takes the step from its
+// start with the shorter length (discrete_events.hpp).
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "discrete_events.hpp"
+#include "stepper.hpp"
+
+namespace fingersmc::sim::detail {
+namespace {
+
+using State = Eigen::Matrix<double, kMaxStates, 1>;
+using Mat3 = Eigen::Matrix3d;
+using Vec3 = Eigen::Vector3d;
+
+constexpr int kPhis = 5;  // phi_0 .. phi_4
+// A is recomputed when a joint has moved this far from where it was last
+// computed, or the phase changed: the decomposition and the
+// phi-functions cost about as much as a step, and a change of A over
+// 0.002 rad leaves the error of the paper run as it is
+// (docs/performance.md, "The exponential integrator").
+constexpr double kRelinearizeRad = 0.002;
+
+constexpr double kInverseFactorial[kPhis + 1] = {1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0};
+
+/// phi_0(z) .. phi_4(z), phi_0 = exp, phi_(k+1)(z) = (phi_k(z) - 1/k!) / z.
+/// For |z| < 2, where that recurrence would cancel: phi_4 by its Taylor
+/// series sum_j z^j / (j + 4)! (20 terms: the remainder is below
+/// 2^20 / 24! < 1e-17), then the others downwards, phi_k = z phi_(k+1) +
+/// 1/k!, which does not. Beyond, the recurrence upwards from exp.
+void phiFunctions(double z, double (&phi)[kPhis]) noexcept {
+  if (std::abs(z) < 2.0) {
+    double s = 1.0;  // Horner: term j has the factor z / (j + 4)
+    for (int j = 20; j >= 1; --j) s = 1.0 + s * z / static_cast<double>(j + 4);
+    phi[kPhis - 1] = s * kInverseFactorial[kPhis - 1];
+    for (int k = kPhis - 2; k >= 0; --k) phi[k] = z * phi[k + 1] + kInverseFactorial[k];
+    return;
+  }
+  phi[0] = std::exp(z);
+  double inv_fact = 1.0;
+  for (int k = 0; k + 1 < kPhis; ++k) {
+    phi[k + 1] = (phi[k] - inv_fact) / z;
+    inv_fact /= static_cast<double>(k + 1);
+  }
+}
+
+/// The linear part of one segment: A = V diag(d) V^-1.
+struct LinearPart {
+  Mat3 v = Mat3::Identity(), v_inv = Mat3::Identity(), a = Mat3::Zero();
+  Vec3 d = Vec3::Zero();
+};
+
+/// phi_0 .. phi_4 of (-tau A), for one length tau.
+struct PhiSet {
+  double tau = 0.0;
+  Mat3 f[kPhis];
+};
+
+class EtdStepper final : public Stepper {
+ public:
+  EtdStepper(const PlantOptions& o, const PlantDynamics& dynamics)
+      : dyn_(dynamics), steps_per_sample_(o.etd_steps_per_sample) {
+    clear();
+  }
+
+  double* state() noexcept override { return y_.data(); }
+
+  void clear() noexcept override {
+    y_.setZero();
+    for (State& k : n_) k.setZero();
+    for (State& u : u_) u.setZero();
+    y_new_.setZero();
+    tmp_.setZero();
+    first_valid_ = false;
+    lin_valid_ = false;
+    flag_name_.clear();
+  }
+
+  void restart(const SegmentRequest& r) override {
+    t_ = r.t0_s;
+    t0_ = r.t0_s;
+    const double length = r.t_stop_s - r.t0_s;
+    // Equal steps ending exactly at t_stop, none longer than dt / N (as
+    // the fixed-step ERK loop: the 1e-12 keeps a whole sample at N steps).
+    const double h_max = r.dt_sample_s / steps_per_sample_;
+    n_steps_ = static_cast<long>(std::max(1.0, std::ceil(length / h_max * (1.0 - 1e-12))));
+    h_ = length / static_cast<double>(n_steps_);
+    const JointVector<double> theta(y_[0], y_[1], y_[2]);
+    if (!lin_valid_ || dyn_.phase != lin_phase_ ||
+        (theta - lin_theta_).cwiseAbs().maxCoeff() > kRelinearizeRad) {
+      linearize();
+      lin_valid_ = true;
+      lin_phase_ = dyn_.phase;
+      lin_theta_ = theta;
+      phi_full_.tau = 0.0;  // A changed: recompute the phi-functions
+    }
+    setPhis(h_);
+    events_.start(r.roots);
+    first_valid_ = false;
+    counters_ = SegmentCounters{};
+  }
+
+  SegmentEnd advance(double t_stop_s, double& t_reached_s) override {
+    double g_start[kRoots] = {0.0, 0.0};
+    if (events_.watching()) dyn_.roots(y_.data(), g_start);
+    for (long i = 0; i < n_steps_; ++i) {
+      const double t_end = i + 1 == n_steps_ ? t_stop_s : t0_ + static_cast<double>(i + 1) * h_;
+      // Every step is h_ long (one set of phi-functions per segment); the
+      // clock ends exactly on t_stop, a difference of rounding only.
+      const double h = h_;
+      if (!ensureFirstStage() || !step(h, y_new_)) return fail(t_reached_s, "ETD_RHSFUNC_FAIL");
+      if (events_.watching()) {
+        double g_end[kRoots];
+        dyn_.roots(y_new_.data(), g_end);
+        if (events_.anyCrossing(g_start, g_end)) return locate(h, g_start, g_end, t_reached_s);
+        std::copy(g_end, g_end + kRoots, g_start);
+      }
+      acceptStep(h, t_end);
+    }
+    t_reached_s = t_;
+    return SegmentEnd::reached;
+  }
+
+  double internalTime() override { return t_; }
+  void rootsFound(int (&found)[kRoots]) override { events_.found(found); }
+  SegmentCounters counters() override { return counters_; }
+  const char* name() const noexcept override { return "fixed-step exponential ETDRK4"; }
+  std::string flagName() const override { return flag_name_; }
+  const std::string& lastError() const noexcept override { return none_; }
+  const std::string& lastWarning() const noexcept override { return none_; }
+
+ private:
+  SegmentEnd fail(double& t_reached_s, const char* flag) {
+    flag_name_ = flag;
+    t_reached_s = t_;
+    return SegmentEnd::failed;
+  }
+
+  /// A of the segment's start y_ and phase, and its eigen-decomposition.
+  void linearize() {
+    const JointVector<double> theta(y_[0], y_[1], y_[2]);
+    Mat3 m = massMatrix(dyn_.model, RelativeTrig<double>(theta));
+    Vec3 b = dyn_.model.params().viscous_Nms;
+    if (dyn_.phase == PipPhase::stuck) {  // the PIP is held: free joints only
+      m.row(1).setZero();
+      m.col(1).setZero();
+      m(1, 1) = 1.0;
+      b(1) = 0.0;
+    }
+    const Eigen::LLT<Mat3> llt(m);
+    const Mat3 l = llt.matrixL();
+    // K = L^-1 B L^-T, symmetric positive semi-definite.
+    const Mat3 x = l.triangularView<Eigen::Lower>().solve(Mat3(b.asDiagonal()));
+    Mat3 k = l.triangularView<Eigen::Lower>().solve(x.transpose()).transpose();
+    k = 0.5 * (k + k.transpose()).eval();
+    Eigen::SelfAdjointEigenSolver<Mat3> es;
+    es.computeDirect(k);
+    lin_.d = es.eigenvalues().cwiseMax(0.0);
+    lin_.v = l.transpose().triangularView<Eigen::Upper>().solve(es.eigenvectors());
+    lin_.v_inv = es.eigenvectors().transpose() * l.transpose();
+    lin_.a = lin_.v * lin_.d.asDiagonal() * lin_.v_inv;
+  }
+
+  void phiSet(double tau, PhiSet& out) const noexcept {
+    out.tau = tau;
+    double phi[3][kPhis];
+    for (int i = 0; i < 3; ++i) phiFunctions(-tau * lin_.d[i], phi[i]);
+    for (int k = 0; k < kPhis; ++k)
+      out.f[k] = lin_.v * Vec3(phi[0][k], phi[1][k], phi[2][k]).asDiagonal() * lin_.v_inv;
+  }
+
+  void setPhis(double h) noexcept {
+    if (h == phi_full_.tau) return;
+    phiSet(h, phi_full_);
+    phiSet(0.5 * h, phi_half_);
+  }
+
+  /// out += scale * phi_k(tau L) v (k < kPhis - 1: the theta block needs phi_(k+1)).
+  void addPhi(const PhiSet& p, int k, double scale, const State& v, State& out) const noexcept {
+    const Vec3 w = v.segment<3>(3);
+    out.segment<3>(0) += scale * (kInverseFactorial[k] * v.segment<3>(0) + p.tau * (p.f[k + 1] * w));
+    out.segment<3>(3) += scale * (p.f[k] * w);
+    for (int i = kStates; i < dyn_.n; ++i) out[i] += scale * kInverseFactorial[k] * v[i];
+  }
+
+  /// N(y) = f(y) - L y into out; false if the right-hand side failed.
+  bool nonlinear(const State& y, State& out) {
+    ++counters_.rhs_evals;
+    if (dyn_.rhs(y.data(), out.data()) != 0) return false;
+    out.segment<3>(0) -= y.segment<3>(3);
+    out.segment<3>(3) += lin_.a * y.segment<3>(3);
+    return true;
+  }
+
+  bool ensureFirstStage() {
+    if (!first_valid_) first_valid_ = nonlinear(y_, n_[0]);
+    return first_valid_;
+  }
+
+  void acceptStep(double h, double t_end) {
+    ++counters_.steps;
+    counters_.last_step_s = h;
+    y_ = y_new_;
+    t_ = t_end;
+    first_valid_ = false;  // N at the new state: the next step's first stage
+  }
+
+  /// One ETDRK4 step of length h from y_ (n_[0] = N(y_) given) into out.
+  bool step(double h, State& out) {
+    setPhis(h);
+    const PhiSet& half = phi_half_;
+    const PhiSet& full = phi_full_;
+    const double hh = 0.5 * h;
+    // a = phi_0(h/2 L) y + h/2 phi_1(h/2 L) N(y)
+    u_[0].setZero();
+    addPhi(half, 0, 1.0, y_, u_[0]);
+    tmp_ = u_[0];  // phi_0(h/2 L) y, shared by b
+    addPhi(half, 1, hh, n_[0], u_[0]);
+    if (!nonlinear(u_[0], n_[1])) return false;
+    // b = phi_0(h/2 L) y + h/2 phi_1(h/2 L) N(a)
+    u_[1] = tmp_;
+    addPhi(half, 1, hh, n_[1], u_[1]);
+    if (!nonlinear(u_[1], n_[2])) return false;
+    // c = phi_0(h/2 L) a + h/2 phi_1(h/2 L) (2 N(b) - N(y))
+    u_[2].setZero();
+    addPhi(half, 0, 1.0, u_[0], u_[2]);
+    tmp_ = 2.0 * n_[2] - n_[0];
+    addPhi(half, 1, hh, tmp_, u_[2]);
+    if (!nonlinear(u_[2], n_[3])) return false;
+    // y+ = phi_0(hL) y + h [phi_1 N(y) + phi_2 (-3 N(y) + 2 N(a) + 2 N(b) - N(c))
+    //                       + phi_3 4 (N(y) - N(a) - N(b) + N(c))]
+    out.setZero();
+    addPhi(full, 0, 1.0, y_, out);
+    addPhi(full, 1, h, n_[0], out);
+    tmp_ = -3.0 * n_[0] + 2.0 * (n_[1] + n_[2]) - n_[3];
+    addPhi(full, 2, h, tmp_, out);
+    tmp_ = 4.0 * (n_[0] - n_[1] - n_[2] + n_[3]);
+    addPhi(full, 3, h, tmp_, out);
+    return true;
+  }
+
+  SegmentEnd locate(double h, const double* g0, const double* g1, double& t_reached_s) {
+    auto root_after = [this](int i, double s) {
+      if (!step(s, y_new_)) return std::numeric_limits<double>::quiet_NaN();
+      double g[kRoots];
+      dyn_.roots(y_new_.data(), g);
+      return g[i];
+    };
+    const double s_event = events_.earliest(h, t_ + h, g0, g1, root_after);
+    if (std::isnan(s_event) || !step(s_event, y_new_)) return fail(t_reached_s, "ETD_RHSFUNC_FAIL");
+    double g[kRoots] = {0.0, 0.0};
+    dyn_.roots(y_new_.data(), g);
+    events_.record(g0, g);
+    acceptStep(s_event, t_ + s_event);
+    setPhis(h_);
+    t_reached_s = t_;
+    return SegmentEnd::root;
+  }
+
+  const PlantDynamics& dyn_;
+  int steps_per_sample_;
+  State y_ = State::Zero();
+  State y_new_ = State::Zero();
+  State tmp_ = State::Zero();
+  State n_[4];  // N at the stage arguments y, a, b, c
+  State u_[3];  // the stage arguments a, b, c
+  bool first_valid_ = false;
+  double t_ = 0.0, t0_ = 0.0, h_ = 0.0;
+  long n_steps_ = 0;
+  LinearPart lin_;
+  bool lin_valid_ = false;
+  PipPhase lin_phase_ = PipPhase::no_fault;
+  JointVector<double> lin_theta_ = JointVector<double>::Zero();
+
+  PhiSet phi_full_, phi_half_;
+  DiscreteEvents events_;
+  SegmentCounters counters_{};
+  std::string flag_name_;
+  std::string none_;
+};
+
+}  // namespace
+
+std::unique_ptr<Stepper> makeEtdStepper(const PlantOptions& o, const PlantDynamics& dynamics) {
+  return std::make_unique<EtdStepper>(o, dynamics);
+}
+
+}  // namespace fingersmc::sim::detail

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The exponential integrator of fingersmc (Integrator::etd: ETDRK4 with
+// PlantOptions::etd_steps_per_sample fixed steps) against CVODE at rtol
+// 1e-12 on every kind of scenario the sweep runs (the scenarios and the
+// event replay of test_plant_erk_fixed.cpp), its fourth order, its cost in
+// right-hand sides, the energy balance, and a finger so viscous that an
+// explicit method of the same step diverges. The bounds and their reasons
+// are above each test.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "support/plant_comparison.hpp"
+
+namespace {
+
+using fingersmc::JointState;
+using fingersmc::JointVector;
+using namespace fingersmc::sim;
+using namespace fingersmc::test;
+
+ScenarioOptions etd(ScenarioOptions o, int steps) {
+  o.plant.integrator = Integrator::etd;
+  o.plant.etd_steps_per_sample = steps;
+  return o;
+}
+
+/// Every angle within 1e-7 deg: sufficient for the sweep's criterion
+/// (every run's maxima within 1e-7 deg of a tight run).
+constexpr double kSweepBound_rad = 1e-7 * 3.14159265358979323846 / 180.0;
+
+}  // namespace
+
+// The bounds: 3 steps (the default), the sweep's 1e-7 deg (measured at most
+// 1.2e-9 rad, with model mismatch and the stronger fault; 3.4e-10 rad on
+// the paper scenario); 8 steps, 1e-10 rad (measured at most 4.5e-11 rad).
+// Events: the same stick and slip counts as CVODE at rtol 1e-12; the
+// times of a replay of its inputs against CVODE at rtol 1e-14 within the
+// bounds of the ERK loops (breakaways 2e-12 s, stops 1e-10 s) at 32
+// steps. The event time follows the error of th2', which converges at
+// fourth order like the angles but from a larger constant: the worst stop
+// is 4.5e-9 s off at 8 steps, 2.8e-10 s at 16 and 6e-12 s at 32
+// (docs/performance.md, "The exponential integrator").
+TEST_CASE("ETD matches CVODE on every scenario kind, events included") {
+  for (const auto& [name, o] : scenarios()) {
+    INFO(name);
+    const ScenarioOptions ref_o = tight(o);
+    const ScenarioResult ref = runScenario(ref_o);
+    const ScenarioResult r = runScenario(etd(o, 3));
+    CHECK(maxAngleDifference(ref, r) < kSweepBound_rad);
+    CHECK(r.stats.stick_events == ref.stats.stick_events);
+    CHECK(r.stats.slip_events == ref.stats.slip_events);
+    if (o.drive_through_tendons) CHECK(r.clipped_samples > 0);
+    const ScenarioResult r8 = runScenario(etd(o, 8));
+    CHECK(maxAngleDifference(ref, r8) < 1e-10);
+    CHECK(r8.stats.stick_events == ref.stats.stick_events);
+    CHECK(r8.stats.slip_events == ref.stats.slip_events);
+
+    checkSameEvents(o, ref_o, ref, etd(o, 32).plant);
+  }
+}
+
+TEST_CASE("ETD converges at fourth order, four right-hand sides per step, N steps per sample") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.plant.fault.enabled = false;
+  const ScenarioResult ref = runScenario(tight(o));
+  const ScenarioResult r2 = runScenario(etd(o, 2));
+  const ScenarioResult r4 = runScenario(etd(o, 4));
+  CHECK(r2.stats.steps == 2 * r2.stats.samples);
+  CHECK(r4.stats.steps == 4 * r4.stats.samples);
+  CHECK(r4.stats.rhs_evals == 4 * r4.stats.steps);  // no FSAL: N at the step's end is the next one's first
+  CHECK(r4.stats.error_test_failures == 0);
+  const double e2 = maxAngleDifference(ref, r2);
+  const double e4 = maxAngleDifference(ref, r4);
+  // Halving the step divides a fourth-order error by about 2^4 (measured
+  // 15.8): more than 11, so a third-order method (8) fails.
+  CHECK(e2 / e4 > 11.0);
+}
+
+// A finger 100 times as viscous as the paper's: the fast mode at about
+// -3.6e5 1/s, 120 times the step of 3 per sample. The exponential step
+// stays within 1e-8 rad of CVODE's BDF at rtol 1e-12 (measured 2.7e-9
+// rad), while Dormand-Prince with 4 steps of the same kind leaves its
+// stability region: a wrong linear part (a phi-function, the constrained
+// A, the split) would behave as the explicit method does.
+TEST_CASE("ETD: a finger 100 times as viscous, where explicit steps of the same length diverge") {
+  ScenarioOptions o = defaultScenario(paperReference());
+  o.plant.params.viscous_Nms *= 100.0;
+  o.duration_s = 0.3;
+  ScenarioOptions ref_o = tight(o);
+  ref_o.plant.cvode_method = CvodeMethod::bdf_newton;
+  const ScenarioResult ref = runScenario(ref_o);
+  const ScenarioResult r = runScenario(etd(o, 3));
+  CHECK(maxAngleDifference(ref, r) < 1e-8);
+  ScenarioOptions erk = o;
+  erk.plant.integrator = Integrator::erk;
+  erk.plant.erk_fixed_steps_per_sample = 4;
+  bool diverged = false;
+  try {
+    diverged = !(maxAngleDifference(ref, runScenario(erk)) < 1.0);
+  } catch (const SimulationError&) {
+    diverged = true;
+  }
+  CHECK(diverged);
+}
