@@ -39,7 +39,7 @@ constexpr double kSweepBound_rad = 1e-7 * 3.14159265358979323846 / 180.0;
 // bounds of the ERK loops (breakaways 2e-12 s, stops 1e-10 s) at 32
 // steps. The event time follows the error of th2', which converges at
 // fourth order like the angles but from a larger constant: the worst stop
-// is 4.5e-9 s off at 8 steps, 2.8e-10 s at 16 and 6e-12 s at 32
+// is 4.0e-9 s off at 8 steps, 2.4e-10 s at 16 and 6.8e-12 s at 32
 // (docs/performance.md, "The exponential integrator").
 TEST_CASE("ETD matches CVODE on every scenario kind, events included") {
   for (const auto& [name, o] : scenarios()) {
@@ -75,6 +75,39 @@ TEST_CASE("ETD converges at fourth order, four right-hand sides per step, N step
   // Halving the step divides a fourth-order error by about 2^4 (measured
   // 15.8): more than 11, so a third-order method (8) fails.
   CHECK(e2 / e4 > 11.0);
+}
+
+// A finger thrown at 200-300 rad/s, as one that has lost its track under a
+// strong fault: the Coriolis terms, which ETD takes explicitly, then
+// change faster than the viscous mode decays, and the segments split into
+// more steps than N (h * rate <= 0.02). Against CVODE at rtol 1e-12 after
+// 20 samples: within 1e-7 rad (measured 2.1e-9 rad, at most 107 steps in
+// a sample; with 3 steps per sample regardless, 2.6e-5 rad).
+TEST_CASE("ETD: a flailing finger takes more steps than N, and stays accurate") {
+  PlantOptions po;
+  po.fault.enabled = false;
+  JointState<double> x0;
+  x0.theta = JointVector<double>(0.3, 0.5, 0.4);
+  x0.omega = JointVector<double>(300.0, -200.0, 250.0);
+  JointState<double> end[2];
+  long max_steps = 0;
+  for (int i = 0; i < 2; ++i) {
+    PlantOptions p = po;
+    if (i == 0) {
+      p.integrator = Integrator::cvode;
+      p.rtol = 1e-12;
+      p.atol = 1e-14;
+    } else {
+      p.integrator = Integrator::etd;
+    }
+    Plant plant(p);
+    plant.reset(x0, 0.0);
+    for (int k = 1; k <= 20; ++k) plant.advance(k * 1e-3, JointVector<double>(1e-3, -5e-4, 2e-4));
+    end[i] = plant.state();
+    if (i == 1) max_steps = plant.stats().max_steps_in_sample;
+  }
+  CHECK(max_steps > 3);
+  CHECK((end[0].theta - end[1].theta).cwiseAbs().maxCoeff() < 1e-7);
 }
 
 // A finger 100 times as viscous as the paper's: the fast mode at about

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // fingersmc's exponential integrator (Integrator::etd): Cox and
 // Matthews' fourth-order exponential time differencing Runge-Kutta
-// method (ETDRK4, J. Comput. Phys. 176, 2002) with N fixed, equal steps
-// per sample (PlantOptions::etd_steps_per_sample).
+// method (ETDRK4, J. Comput. Phys. 176, 2002) with N equal steps per
+// sample (PlantOptions::etd_steps_per_sample), more in a segment that
+// starts so fast that the velocity terms taken explicitly would make the
+// step too long for them (kExplicitRateStep).
 //
 // Why: the finger's fastest motion is linear. The viscous friction
 // -M(th)^-1 B th' decays in a fraction of a millisecond (eigenvalues of
@@ -58,6 +60,12 @@ constexpr int kPhis = 5;  // phi_0 .. phi_4
 // 0.002 rad leaves the error of the paper run as it is
 // (docs/performance.md, "The exponential integrator").
 constexpr double kRelinearizeRad = 0.002;
+// The longest step as a fraction of the explicit part's time scale
+// (explicitRate()): h * rate <= 0.02. The error of ETDRK4 grows with
+// that product; a finger that tracks its reference stays near 0.011 at 3
+// steps per sample, so only runs that move far faster take more steps
+// (docs/performance.md, "The exponential integrator").
+constexpr double kExplicitRateStep = 0.02;
 
 constexpr double kInverseFactorial[kPhis + 1] = {1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0};
 
@@ -120,7 +128,7 @@ class EtdStepper final : public Stepper {
     const double length = r.t_stop_s - r.t0_s;
     // Equal steps ending exactly at t_stop, none longer than dt / N (as
     // the fixed-step ERK loop: the 1e-12 keeps a whole sample at N steps).
-    const double h_max = r.dt_sample_s / steps_per_sample_;
+    const double h_max = std::min(r.dt_sample_s / steps_per_sample_, kExplicitRateStep / explicitRate());
     n_steps_ = static_cast<long>(std::max(1.0, std::ceil(length / h_max * (1.0 - 1e-12))));
     h_ = length / static_cast<double>(n_steps_);
     const JointVector<double> theta(y_[0], y_[1], y_[2]);
@@ -172,6 +180,23 @@ class EtdStepper final : public Stepper {
     flag_name_ = flag;
     t_reached_s = t_;
     return SegmentEnd::failed;
+  }
+
+  /// A bound of the rate of the part the method takes explicitly, at the
+  /// segment's start: the Coriolis and centrifugal torques' Jacobian in
+  /// th', M^-1 d(N(th, th') th')/dth' = 2 M^-1 N(th, th') in the infinity
+  /// norm (N the Coriolis matrix, linear in th'). On a finger that tracks
+  /// its reference it is 1 % of the viscous rate; on one that flails after
+  /// losing the track (hundreds of rad/s) it exceeds it.
+  double explicitRate() const noexcept {
+    const JointVector<double> theta(y_[0], y_[1], y_[2]);
+    const JointVector<double> omega(y_[3], y_[4], y_[5]);
+    const RelativeTrig<double> tr(theta);
+    const Ldlt3<double> m(massMatrix(dyn_.model, tr));
+    const Mat3 c = coriolisMatrix(dyn_.model, tr, omega);
+    Mat3 j;
+    for (int col = 0; col < 3; ++col) j.col(col) = m.solve(JointVector<double>(c.col(col)));
+    return 2.0 * j.cwiseAbs().rowwise().sum().maxCoeff();
   }
 
   /// A of the segment's start y_ and phase, and its eigen-decomposition.

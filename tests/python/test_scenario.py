@@ -15,7 +15,8 @@ from fingersmc import _options
 from conftest import require
 
 # Settings whose trace files must equal finger_sim's byte for byte.
-SETTINGS = [{}, {"controller": "pid"}, {"fault_mu": 2e-3, "integrator": "erk"}]
+SETTINGS = [{}, {"controller": "pid"}, {"fault_mu": 2e-3, "integrator": "erk"},
+            {"integrator": "etd", "etd_steps": 4}]
 
 
 def cli_args(options):
@@ -29,7 +30,7 @@ def run_cli(finger_sim, args, tmp_path):
     return p, out
 
 
-@pytest.mark.parametrize("options", SETTINGS, ids=["default", "pid", "fault_erk"])
+@pytest.mark.parametrize("options", SETTINGS, ids=["default", "pid", "fault_erk", "etd_4_steps"])
 def test_trace_file_equals_finger_sim(options, finger_sim, tmp_path):
     p, cli_file = run_cli(finger_sim, cli_args(options), tmp_path)
     assert p.returncode == 0, p.stderr

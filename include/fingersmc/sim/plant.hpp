@@ -168,9 +168,11 @@ struct PlantOptions {
   /// settings: why the defaults"). At most kMaxErkFixedStepsPerSample and
   /// at most max_steps_per_sample.
   int erk_fixed_steps_per_sample = 0;
-  /// ETD only: the number of fixed, equal steps per sample interval (a
-  /// segment cut short by an event or the fault's onset gets
-  /// ceil(N * length / dt) of them, as with fixed-step ERK). Default 3
+  /// ETD only: the number of equal steps per sample interval (a segment
+  /// cut short by an event or the fault's onset gets ceil(N * length / dt)
+  /// of them, as with fixed-step ERK; a segment that starts with the joints
+  /// so fast that the Coriolis terms, which ETD takes explicitly, change
+  /// within a step gets more). Default 3
   /// (accuracy and cost against N: docs/performance.md, "The exponential
   /// integrator"). Between 1 and kMaxErkFixedStepsPerSample, and with
   /// ETD at most max_steps_per_sample.
