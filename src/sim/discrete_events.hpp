@@ -44,12 +44,39 @@ class DiscreteEvents {
     return false;
   }
 
-  /// The earliest crossing in (0, h] of a step that ends at t_end, g0 and
-  /// g1 the root functions at its ends; root_after(i, s) is function i
-  /// after a step of length s from the same start (NaN: the step failed).
-  /// Illinois on each crossing function, bracket [lo, hi] with g(lo) on
-  /// the start's side; returns hi (just past the event, on the crossed
-  /// side, as CVODE and ARKODE do), or NaN if a trial step failed.
+  /// The event in a step of length h that ends at t_end and crossed (g0,
+  /// g1: the root functions of `dyn` at its ends). step_to(s) re-takes the
+  /// step from the same start with length s and returns the state it
+  /// reached (nullptr: a right-hand side failed). Returns the event's
+  /// offset s in (0, h], the stepper's state left by the last step_to at
+  /// it, or NaN if a trial failed; found() then says which functions
+  /// crossed.
+  template <class StepTo>
+  double locate(const PlantDynamics& dyn, double h, double t_end, const double* g0, const double* g1,
+                StepTo&& step_to) {
+    auto root_after = [&](int i, double s) {
+      const double* y = step_to(s);
+      if (y == nullptr) return std::numeric_limits<double>::quiet_NaN();
+      double g[kRoots];
+      dyn.roots(y, g);
+      return g[i];
+    };
+    const double s_event = earliest(h, t_end, g0, g1, root_after);
+    const double* y = std::isnan(s_event) ? nullptr : step_to(s_event);
+    if (y == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    double g[kRoots] = {0.0, 0.0};
+    dyn.roots(y, g);
+    for (int i = 0; i < kRoots; ++i) found_[i] = i < roots_.count && crossed(i, g0[i], g[i]) ? 1 : 0;
+    return s_event;
+  }
+
+  void found(int (&out)[kRoots]) const noexcept { std::copy(found_, found_ + kRoots, out); }
+
+ private:
+  /// The earliest crossing in (0, h]: Illinois on each crossing function,
+  /// bracket [lo, hi] with g(lo) on the start's side; returns hi (just past
+  /// the event, on the crossed side, as CVODE and ARKODE do), or NaN if a
+  /// trial step failed (root_after(i, s): function i after length s).
   template <class RootAfter>
   double earliest(double h, double t_end, const double* g0, const double* g1, RootAfter&& root_after) const {
     const double tol = 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_end));
@@ -80,14 +107,6 @@ class DiscreteEvents {
     return s_event;
   }
 
-  /// Which functions have crossed at the event (g: their values there).
-  void record(const double* g0, const double* g) noexcept {
-    for (int i = 0; i < kRoots; ++i) found_[i] = i < roots_.count && crossed(i, g0[i], g[i]) ? 1 : 0;
-  }
-
-  void found(int (&out)[kRoots]) const noexcept { std::copy(found_, found_ + kRoots, out); }
-
- private:
   static constexpr int kMaxRootIterations =
       200;  // Illinois needs far fewer; a guard against a stalled bracket
   RootSetup roots_{};

@@ -293,17 +293,10 @@ class OwnErkStepper final : public Stepper {
   /// The event in the step of length h from y_ that crossed (g0, g1: the
   /// root functions at its ends); the state is left just past it.
   SegmentEnd locateRoot(double h, const double* g0, const double* g1, double& t_reached_s) {
-    auto root_after = [this](int i, double s) {
-      if (!step(s, y_new_)) return std::numeric_limits<double>::quiet_NaN();
-      double g[kRoots];
-      dyn_.roots(y_new_.data(), g);
-      return g[i];
-    };
-    const double s_event = events_.earliest(h, t_ + h, g0, g1, root_after);
-    if (std::isnan(s_event) || !step(s_event, y_new_)) return fail(t_reached_s, "RK_RHSFUNC_FAIL");
-    double g[kRoots] = {0.0, 0.0};
-    dyn_.roots(y_new_.data(), g);
-    events_.record(g0, g);
+    const double s_event = events_.locate(dyn_, h, t_ + h, g0, g1, [this](double s) {
+      return step(s, y_new_) ? y_new_.data() : static_cast<const double*>(nullptr);
+    });
+    if (std::isnan(s_event)) return fail(t_reached_s, "RK_RHSFUNC_FAIL");
     acceptStep(s_event, t_ + s_event);
     first_valid_ = false;  // the plant restarts at the event
     t_reached_s = t_;
