@@ -127,8 +127,11 @@ class EtdStepper final : public Stepper {
     t0_ = r.t0_s;
     const double length = r.t_stop_s - r.t0_s;
     // Equal steps ending exactly at t_stop, none longer than dt / N (as
-    // the fixed-step ERK loop: the 1e-12 keeps a whole sample at N steps).
-    const double h_max = std::min(r.dt_sample_s / steps_per_sample_, kExplicitRateStep / explicitRate());
+    // the fixed-step ERK loop: the 1e-12 keeps a whole sample at N steps)
+    // nor than kExplicitRateStep / rate.
+    const double rate = explicitRate();  // 0 at rest: no bound from it
+    const double h_max = rate > 0.0 ? std::min(r.dt_sample_s / steps_per_sample_, kExplicitRateStep / rate)
+                                    : r.dt_sample_s / steps_per_sample_;
     n_steps_ = static_cast<long>(std::max(1.0, std::ceil(length / h_max * (1.0 - 1e-12))));
     h_ = length / static_cast<double>(n_steps_);
     const JointVector<double> theta(y_[0], y_[1], y_[2]);
