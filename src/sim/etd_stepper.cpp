@@ -15,12 +15,14 @@
 //
 // The split: y' = L y + N(y), y = (th, th', energies), with the linear
 // part L = [[0, I], [0, -A]] and A = M(th0)^-1 B frozen at a recent
-// segment start th0 (kRelinearizeRad), in the phase of the segment (a stuck PIP is
-// left out of both: A = M_ff^-1 B_ff over the free joints f, as the
-// constrained dynamics of spec 3). N = f - L y is the rest: gravity, the
+// segment start th0 (kRelinearizeRad), in the phase of the segment (a
+// stuck PIP is left out of both: A = M_ff^-1 B_ff over the free joints f,
+// as the constrained dynamics of spec 3). N = f - L y is the rest: gravity, the
 // input, Coriolis, the fault torque, and the change of M^-1 B within the
-// segment, all slow. Any A makes the split exact; the closer A is to the
-// viscous Jacobian, the smaller and smoother N is.
+// segment, all slow while the joints move at the speeds of tracking (the
+// Coriolis terms of a spinning finger are not: kExplicitRateStep). Any A
+// makes the split exact; the closer A is to the viscous Jacobian, the
+// smaller and smoother N is.
 //
 // The matrix functions phi_k(-tau A) come from one eigen-decomposition
 // per segment: A = M^-1 B is similar to the symmetric K = L^-1 B L^-T
