@@ -26,10 +26,6 @@ ScenarioOptions adaptiveErk(ScenarioOptions o, double rtol, bool carry_step = tr
   return o;
 }
 
-/// Every angle within 1e-7 deg: sufficient for the sweep's criterion
-/// (every run's maxima within 1e-7 deg of a tight run).
-constexpr double kSweepBound_rad = 1e-7 * 3.14159265358979323846 / 180.0;
-
 }  // namespace
 
 // The bounds: at rtol 1e-10 every angle within 1e-10 rad of CVODE at rtol

@@ -28,9 +28,6 @@ ScenarioOptions fixedErk(ScenarioOptions o, int steps) {
 }
 
 constexpr int kSteps = 16;
-/// The sweep's criterion for fixed steps is every run's maxima within
-/// 1e-7 deg of a tight run; every angle within 1e-7 deg is sufficient.
-constexpr double kSweepBound_rad = 1e-7 * 3.14159265358979323846 / 180.0;
 
 }  // namespace
 

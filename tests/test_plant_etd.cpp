@@ -25,10 +25,6 @@ ScenarioOptions etd(ScenarioOptions o, int steps) {
   return o;
 }
 
-/// Every angle within 1e-7 deg: sufficient for the sweep's criterion
-/// (every run's maxima within 1e-7 deg of a tight run).
-constexpr double kSweepBound_rad = 1e-7 * 3.14159265358979323846 / 180.0;
-
 }  // namespace
 
 // The bounds: 3 steps (the default), the sweep's 1e-7 deg (measured at most

@@ -44,6 +44,17 @@ class DiscreteEvents {
     return false;
   }
 
+  /// After a step that ended in y_end: whether a watched function of `dyn`
+  /// crossed in it (g_end: their values there, for locate()); otherwise
+  /// g_start moves on to the step's end.
+  bool crossedInStep(const PlantDynamics& dyn, const double* y_end, double* g_start, double* g_end) const {
+    if (!watching()) return false;
+    dyn.roots(y_end, g_end);
+    if (anyCrossing(g_start, g_end)) return true;
+    std::copy(g_end, g_end + kRoots, g_start);
+    return false;
+  }
+
   /// The event in a step of length h that ends at t_end and crossed (g0,
   /// g1: the root functions of `dyn` at its ends). step_to(s) re-takes the
   /// step from the same start with length s and returns the state it

@@ -107,11 +107,8 @@ class OwnErkStepper final : public Stepper {
     t0_ = r.t0_s;
     const double length = r.t_stop_s - r.t0_s;
     if (steps_per_sample_ > 0) {
-      // Equal steps ending exactly at t_stop, none longer than dt / N: a
-      // segment cut short by an event or t_fault gets ceil(N * length / dt)
-      // of them (the 1e-12 keeps a whole sample at N steps despite rounding).
-      const double h_max = r.dt_sample_s / steps_per_sample_;
-      n_steps_ = static_cast<long>(std::max(1.0, std::ceil(length / h_max * (1.0 - 1e-12))));
+      // Equal steps ending exactly at t_stop, none longer than dt / N.
+      n_steps_ = equalSteps(length, r.dt_sample_s / steps_per_sample_);
       h_ = length / static_cast<double>(n_steps_);
     } else {
       h_max_ = r.dt_sample_s;
@@ -174,15 +171,10 @@ class OwnErkStepper final : public Stepper {
   /// crossed in it (the event is then located into `event`); otherwise
   /// g_start moves on to the step's end.
   bool crossedInStep(double h, double* g_start, double& t_reached_s, SegmentEnd& event) {
-    if (!events_.watching()) return false;
     double g_end[kRoots];
-    dyn_.roots(y_new_.data(), g_end);
-    if (events_.anyCrossing(g_start, g_end)) {
-      event = locateRoot(h, g_start, g_end, t_reached_s);
-      return true;
-    }
-    std::copy(g_end, g_end + kRoots, g_start);
-    return false;
+    if (!events_.crossedInStep(dyn_, y_new_.data(), g_start, g_end)) return false;
+    event = locateRoot(h, g_start, g_end, t_reached_s);
+    return true;
   }
 
   SegmentEnd advanceFixed(double t_stop_s, double& t_reached_s) {
@@ -246,9 +238,9 @@ class OwnErkStepper final : public Stepper {
       const double remaining = t_stop_s - t_;
       if (!(h_proposed_ > 0.0)) h_proposed_ = initialStep(remaining);
       // Equal steps to t_stop, none longer than the proposal.
-      const double n = std::max(1.0, std::ceil(remaining / h_proposed_ * (1.0 - 1e-12)));
-      const double h = n == 1.0 ? remaining : remaining / n;
-      const double t_end = n == 1.0 ? t_stop_s : t_ + h;
+      const long n = equalSteps(remaining, h_proposed_);
+      const double h = n == 1 ? remaining : remaining / static_cast<double>(n);
+      const double t_end = n == 1 ? t_stop_s : t_ + h;
       if (!(h > 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_))))
         return fail(t_reached_s, "RK_STEP_TOO_SMALL");
       if (!step(h, y_new_)) return fail(t_reached_s, "RK_RHSFUNC_FAIL");

@@ -128,18 +128,19 @@ class EtdStepper final : public Stepper {
     t_ = r.t0_s;
     t0_ = r.t0_s;
     const double length = r.t_stop_s - r.t0_s;
-    // Equal steps ending exactly at t_stop, none longer than dt / N (as
-    // the fixed-step ERK loop: the 1e-12 keeps a whole sample at N steps)
-    // nor than kExplicitRateStep / rate.
-    const double rate = explicitRate();  // 0 at rest: no bound from it
+    const JointVector<double> theta(y_[0], y_[1], y_[2]);
+    const RelativeTrig<double> trig(theta);
+    const Mat3 m = massMatrix(dyn_.model, trig);  // shared by the rate and A
+    // Equal steps ending exactly at t_stop, none longer than dt / N nor
+    // than kExplicitRateStep / rate.
+    const double rate = explicitRate(m, trig);  // 0 at rest: no bound from it
     const double h_max = rate > 0.0 ? std::min(r.dt_sample_s / steps_per_sample_, kExplicitRateStep / rate)
                                     : r.dt_sample_s / steps_per_sample_;
-    n_steps_ = static_cast<long>(std::max(1.0, std::ceil(length / h_max * (1.0 - 1e-12))));
+    n_steps_ = equalSteps(length, h_max);
     h_ = length / static_cast<double>(n_steps_);
-    const JointVector<double> theta(y_[0], y_[1], y_[2]);
     if (!lin_valid_ || dyn_.phase != lin_phase_ ||
         (theta - lin_theta_).cwiseAbs().maxCoeff() > kRelinearizeRad) {
-      linearize();
+      linearize(m);
       lin_valid_ = true;
       lin_phase_ = dyn_.phase;
       lin_theta_ = theta;
@@ -160,12 +161,9 @@ class EtdStepper final : public Stepper {
       // clock ends exactly on t_stop, a difference of rounding only.
       const double h = h_;
       if (!ensureFirstStage() || !step(h, y_new_)) return fail(t_reached_s, "ETD_RHSFUNC_FAIL");
-      if (events_.watching()) {
-        double g_end[kRoots];
-        dyn_.roots(y_new_.data(), g_end);
-        if (events_.anyCrossing(g_start, g_end)) return locate(h, g_start, g_end, t_reached_s);
-        std::copy(g_end, g_end + kRoots, g_start);
-      }
+      double g_end[kRoots];
+      if (events_.crossedInStep(dyn_, y_new_.data(), g_start, g_end))
+        return locate(h, g_start, g_end, t_reached_s);
       acceptStep(h, t_end);
     }
     t_reached_s = t_;
@@ -193,21 +191,18 @@ class EtdStepper final : public Stepper {
   /// norm (N the Coriolis matrix, linear in th'). On a finger that tracks
   /// its reference it is 1 % of the viscous rate; on one that flails after
   /// losing the track (hundreds of rad/s) it exceeds it.
-  double explicitRate() const noexcept {
-    const JointVector<double> theta(y_[0], y_[1], y_[2]);
+  double explicitRate(const Mat3& mass, const RelativeTrig<double>& trig) const noexcept {
     const JointVector<double> omega(y_[3], y_[4], y_[5]);
-    const RelativeTrig<double> tr(theta);
-    const Ldlt3<double> m(massMatrix(dyn_.model, tr));
-    const Mat3 c = coriolisMatrix(dyn_.model, tr, omega);
+    const Ldlt3<double> m(mass);
+    const Mat3 c = coriolisMatrix(dyn_.model, trig, omega);
     Mat3 j;
     for (int col = 0; col < 3; ++col) j.col(col) = m.solve(JointVector<double>(c.col(col)));
     return 2.0 * j.cwiseAbs().rowwise().sum().maxCoeff();
   }
 
-  /// A of the segment's start y_ and phase, and its eigen-decomposition.
-  void linearize() {
-    const JointVector<double> theta(y_[0], y_[1], y_[2]);
-    Mat3 m = massMatrix(dyn_.model, RelativeTrig<double>(theta));
+  /// A of the segment's start (mass matrix `mass`) and phase, and its
+  /// eigen-decomposition.
+  void linearize(Mat3 m) {
     Vec3 b = dyn_.model.params().viscous_Nms;
     if (dyn_.phase == PipPhase::stuck) {  // the PIP is held: free joints only
       m.row(1).setZero();
@@ -314,8 +309,7 @@ class EtdStepper final : public Stepper {
       return step(s, y_new_) ? y_new_.data() : static_cast<const double*>(nullptr);
     });
     if (std::isnan(s_event)) return fail(t_reached_s, "ETD_RHSFUNC_FAIL");
-    acceptStep(s_event, t_ + s_event);
-    setPhis(h_);
+    acceptStep(s_event, t_ + s_event);  // the plant restarts here: restart() sets the phi-functions again
     t_reached_s = t_;
     return SegmentEnd::root;
   }

@@ -8,6 +8,8 @@
 // code of the plant.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -88,6 +90,15 @@ class Stepper {
   virtual const std::string& lastError() const noexcept = 0;
   virtual const std::string& lastWarning() const noexcept = 0;
 };
+
+/// The number of equal steps that split a segment of `length` with none
+/// longer than h_max: at least one, and the 1e-12 keeps a whole sample at
+/// dt / h_max steps despite rounding (a segment cut short by an event or
+/// t_fault gets proportionally fewer). The fixed-step loops end the last
+/// one exactly on t_stop.
+inline long equalSteps(double length, double h_max) noexcept {
+  return static_cast<long>(std::max(1.0, std::ceil(length / h_max * (1.0 - 1e-12))));
+}
 
 /// The stepper for o.integrator (and its mode: o.cvode_method, fixed or
 /// adaptive ERK steps). The one place where the integrator is chosen.

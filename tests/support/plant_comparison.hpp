@@ -25,6 +25,10 @@ using sim::PlantOptions;
 using sim::ScenarioOptions;
 using sim::ScenarioResult;
 
+/// Every angle within 1e-7 deg: sufficient for the sweep's criterion
+/// (every run's maxima within 1e-7 deg of a tight run).
+constexpr double kSweepBound_rad = 1e-7 * 3.14159265358979323846 / 180.0;
+
 /// o with CVODE at rtol (atol rtol / 100).
 inline ScenarioOptions tight(ScenarioOptions o, double rtol = 1e-12) {
   o.plant.integrator = Integrator::cvode;
