@@ -75,35 +75,60 @@ TEST_CASE("ETD converges at fourth order, four right-hand sides per step, N step
 
 // A finger thrown at 200-300 rad/s, as one that has lost its track under a
 // strong fault: the Coriolis terms, which ETD takes explicitly, then
-// change faster than the viscous mode decays, and the segments split into
-// more steps than N (h * rate <= 0.02). Against CVODE at rtol 1e-12 after
-// 20 samples: within 1e-7 rad (measured 2.1e-9 rad, at most 107 steps in
-// a sample; with 3 steps per sample regardless, 2.6e-5 rad).
-TEST_CASE("ETD: a flailing finger takes more steps than N, and stays accurate") {
+// change faster than the viscous mode decays, and the stepper hands the
+// run to the adaptive Dormand-Prince loop. Against CVODE at rtol 1e-12
+// after 20 samples: within 1e-9 rad, the default rtol's accuracy
+// (measured 3.0e-11 rad; ETD's 3 steps per sample regardless were 2.6e-5
+// rad off). The hand-over lasts the run: two seconds later,
+// with the finger down to a few rad/s, the samples are still adaptive
+// steps (Dormand-Prince: 6 right-hand sides per step, ETD 4). A reset gives the run back to ETD: the same run
+// afterwards equals a fresh plant's to the bit.
+TEST_CASE("ETD hands a flailing finger to the adaptive loop for the rest of the run") {
   PlantOptions po;
   po.fault.enabled = false;
   JointState<double> x0;
   x0.theta = JointVector<double>(0.3, 0.5, 0.4);
   x0.omega = JointVector<double>(300.0, -200.0, 250.0);
-  JointState<double> end[2];
-  long max_steps = 0;
-  for (int i = 0; i < 2; ++i) {
-    PlantOptions p = po;
-    if (i == 0) {
-      p.integrator = Integrator::cvode;
-      p.rtol = 1e-12;
-      p.atol = 1e-14;
-    } else {
-      p.integrator = Integrator::etd;
-    }
-    Plant plant(p);
-    plant.reset(x0, 0.0);
-    for (int k = 1; k <= 20; ++k) plant.advance(k * 1e-3, JointVector<double>(1e-3, -5e-4, 2e-4));
-    end[i] = plant.state();
-    if (i == 1) max_steps = plant.stats().max_steps_in_sample;
+  const JointVector<double> u(1e-3, -5e-4, 2e-4);
+  PlantOptions ref_o = po;
+  ref_o.rtol = 1e-12;
+  ref_o.atol = 1e-14;
+  Plant ref(ref_o);
+  ref.reset(x0, 0.0);
+  PlantOptions etd_o = po;
+  etd_o.integrator = Integrator::etd;
+  Plant plant(etd_o);
+  plant.reset(x0, 0.0);
+  for (int k = 1; k <= 20; ++k) {
+    ref.advance(k * 1e-3, u);
+    plant.advance(k * 1e-3, u);
   }
-  CHECK(max_steps > 3);
-  CHECK((end[0].theta - end[1].theta).cwiseAbs().maxCoeff() < 1e-7);
+  CHECK((ref.state().theta - plant.state().theta).cwiseAbs().maxCoeff() < 1e-9);
+  // Two seconds on, the finger has slowed to the speeds of tracking.
+  int k = 20;
+  while (k < 2000) plant.advance(++k * 1e-3, u);
+  CHECK(plant.state().omega.cwiseAbs().maxCoeff() < 2.0);
+  const SolverStats before = plant.stats();
+  for (int i = 0; i < 5; ++i) plant.advance(++k * 1e-3, u);
+  const long steps = plant.stats().steps - before.steps;
+  const long rhs = plant.stats().rhs_evals - before.rhs_evals;
+  CHECK(steps > 0);
+  CHECK(rhs >= 6 * steps);  // still the adaptive loop
+
+  // After a reset: the run of a fresh plant, to the bit, on ETD's steps.
+  JointState<double> rest;
+  rest.theta = JointVector<double>(0.3, 0.5, 0.4);
+  Plant fresh(etd_o);
+  fresh.reset(rest, 0.0);
+  plant.reset(rest, 0.0);
+  for (int k = 1; k <= 20; ++k) {
+    fresh.advance(k * 1e-3, u);
+    plant.advance(k * 1e-3, u);
+  }
+  CHECK(plant.state().theta == fresh.state().theta);
+  CHECK(plant.state().omega == fresh.state().omega);
+  CHECK(plant.stats().steps == 3 * plant.stats().samples);
+  CHECK(plant.stats().rhs_evals == 4 * plant.stats().steps);
 }
 
 // A finger 100 times as viscous as the paper's: the fast mode at about

@@ -142,7 +142,7 @@ Option<T> integratorOption() {
           "Plant integrator: CVODE (the reference path); Dormand-Prince ERK stepped by fingersmc's own "
           "loop, adaptive (error-controlled with --rtol and --atol) or with --erk-steps N fixed steps; or "
           "the exponential ETDRK4, which integrates the fast viscous mode exactly, with --etd-steps N fixed "
-          "steps")
+          "steps until the finger moves fast, then adaptive ERK for the rest of the run")
       .fields({"plant.integrator"});
 }
 
@@ -191,8 +191,9 @@ Option<T> etdStepsOption() {
       .group(Group::plant)
       .integrators({"etd"})
       .summary(
-          "N fixed, equal exponential steps per sample (no error control: rtol and atol are not used; "
-          "the error falls as 1/N^4; docs/performance.md compares cost and accuracy)")
+          "N fixed, equal exponential steps per sample, no error control (the error falls as 1/N^4; "
+          "rtol and atol apply once the finger moves so fast that the run switches to adaptive ERK; "
+          "docs/performance.md compares cost and accuracy)")
       .fields({"plant.etd_steps_per_sample"});
 }
 

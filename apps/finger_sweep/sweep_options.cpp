@@ -124,7 +124,7 @@ void addModelRows(cli::OptionTable<SweepOptions>& t) {
                    "tendon attachment with them)"));
   t.add(cli::integratorOption<SweepOptions>());
   t.add(cli::rtolOption<SweepOptions>()
-            .defaultText(cli::compactNumber(kSweepErkRtol) + " with adaptive erk, " +
+            .defaultText(cli::compactNumber(kSweepErkRtol) + " with adaptive erk and etd, " +
                          cli::compactNumber(sim::PlantOptions{}.rtol) + " with cvode")
             .note("finger_sweep's; docs/robustness.md, section 6"));
   t.add(cli::atolOption<SweepOptions>());
@@ -352,7 +352,8 @@ double sampleCost_s(sim::Integrator integrator) {
 double effectiveRtol(const SweepOptions& o) {
   if (o.rtol) return *o.rtol;
   const bool adaptive_erk = o.integrator == sim::Integrator::erk && o.erk_fixed_steps == 0;
-  return adaptive_erk ? kSweepErkRtol : sim::PlantOptions{}.rtol;
+  const bool etd = o.integrator == sim::Integrator::etd;  // its adaptive loop after a fast segment
+  return adaptive_erk || etd ? kSweepErkRtol : sim::PlantOptions{}.rtol;
 }
 
 }  // namespace finger_sweep

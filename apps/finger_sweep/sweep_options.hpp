@@ -24,19 +24,27 @@ using fingersmc::cli::UsageError;
 
 /// Everything a sweep needs, SI units; defaults: the paper scenario (spec 7)
 /// with +-20 % controller-model error and the paper's fault.
-/// The sweep's relative tolerance for adaptive ERK when --rtol is not
-/// given: the loosest at which every run's maxima stayed within 1e-7 deg
-/// of a tight run of the same draw (docs/robustness.md, section 6). CVODE
-/// keeps sim::PlantOptions' default.
+/// The sweep's relative tolerance for adaptive ERK, and for the adaptive
+/// loop ETD hands a fast finger to, when --rtol is not given: the loosest
+/// at which every run's maxima stayed within 1e-7 deg of a tight run of
+/// the same draw (docs/robustness.md, section 6). CVODE keeps
+/// sim::PlantOptions' default.
 inline constexpr double kSweepErkRtol = 1e-9;
+/// The sweep's ETD steps per sample when --etd-steps is not given: a run
+/// that loses its track amplifies the error of the steps before, so the
+/// sweep needs more of them than finger_sim's paper scenario. With 7 every
+/// run's maxima stayed within half the sweep's 1e-7 deg of a tight run;
+/// with 5, not all within it (docs/robustness.md, section 6).
+inline constexpr int kSweepEtdSteps = 7;
 
-/// The sweep's own defaults: adaptive ERK at kSweepErkRtol, the fast path
-/// that meets that accuracy; finger_sim keeps the library's (CVODE, the
-/// reference path).
+/// The sweep's own defaults: ETD at kSweepEtdSteps (kSweepErkRtol after a
+/// fast segment), the fastest path that meets that accuracy with a margin; finger_sim
+/// keeps the library's (CVODE, the reference path).
 struct SweepOptions : fingersmc::cli::RunSettings {
   SweepOptions() {
     out_path = "finger_sweep.csv";
-    integrator = fingersmc::sim::Integrator::erk;
+    integrator = fingersmc::sim::Integrator::etd;
+    etd_steps = kSweepEtdSteps;
   }
 
   long runs = 100;         ///< number of runs
@@ -52,7 +60,7 @@ struct SweepOptions : fingersmc::cli::RunSettings {
 };
 
 /// The relative tolerance the runs of `o` integrate with: --rtol, else
-/// kSweepErkRtol for adaptive ERK, else sim::PlantOptions' default.
+/// kSweepErkRtol for adaptive ERK and ETD, else sim::PlantOptions' default.
 double effectiveRtol(const SweepOptions& o);
 
 /// The largest per-run sample count accepted (as finger_sim's).

@@ -2,9 +2,10 @@
 // fingersmc's exponential integrator (Integrator::etd): Cox and
 // Matthews' fourth-order exponential time differencing Runge-Kutta
 // method (ETDRK4, J. Comput. Phys. 176, 2002) with N equal steps per
-// sample (PlantOptions::etd_steps_per_sample), more in a segment that
-// starts so fast that the velocity terms taken explicitly would make the
-// step too long for them (kExplicitRateStep).
+// sample (PlantOptions::etd_steps_per_sample), until the finger moves so
+// fast that the velocity terms ETD takes explicitly dominate: from then
+// on the run is stepped by the adaptive Dormand-Prince loop (see "The
+// switch" below).
 //
 // Why: the finger's fastest motion is linear. The viscous friction
 // -M(th)^-1 B th' decays in a fraction of a millisecond (eigenvalues of
@@ -20,9 +21,21 @@
 // as the constrained dynamics of spec 3). N = f - L y is the rest: gravity, the
 // input, Coriolis, the fault torque, and the change of M^-1 B within the
 // segment, all slow while the joints move at the speeds of tracking (the
-// Coriolis terms of a spinning finger are not: kExplicitRateStep). Any A
+// Coriolis terms of a flailing finger are not: the switch below). Any A
 // makes the split exact; the closer A is to the viscous Jacobian, the
 // smaller and smoother N is.
+//
+// The switch: at the first segment that starts with the Coriolis rate
+// (explicitRate()) above kFastRate_1_s, or above kExplicitRateStep / h,
+// the stepper hands the run to the adaptive Dormand-Prince loop
+// (erk_own_stepper.cpp, at the plant's rtol and atol) and keeps it there
+// until clear() (the plant's reset). Such a finger has lost its track:
+// it flails through stick-slip events, and its motion amplifies every
+// error of the steps before (a chaotic run). Measured on the sweep
+// (docs/performance.md, "The exponential integrator"): more ETD steps in
+// the fast segments, adaptive steps in those alone, or a switch back once
+// the finger slows all left runs over the sweep's 1e-7 deg; the switch for
+// good left none of 5000, given 7 steps per sample before it.
 //
 // The matrix functions phi_k(-tau A) come from one eigen-decomposition
 // per segment: A = M^-1 B is similar to the symmetric K = L^-1 B L^-T
@@ -62,11 +75,12 @@ constexpr int kPhis = 5;  // phi_0 .. phi_4
 // 0.002 rad leaves the error of the paper run as it is
 // (docs/performance.md, "The exponential integrator").
 constexpr double kRelinearizeRad = 0.002;
-// The longest step as a fraction of the explicit part's time scale
-// (explicitRate()): h * rate <= 0.02. The error of ETDRK4 grows with
-// that product; a finger that tracks its reference stays near 0.011 at 3
-// steps per sample, so only runs that move far faster take more steps
-// (docs/performance.md, "The exponential integrator").
+// The switch to the adaptive loop (above): a Coriolis rate above 60 1/s,
+// about twice what a finger that tracks the paper's reference reaches, or
+// above 0.02 / h, where ETDRK4's error, which grows with h * rate, would
+// no longer be that of a tracking finger (docs/performance.md, "The
+// exponential integrator").
+constexpr double kFastRate_1_s = 60.0;
 constexpr double kExplicitRateStep = 0.02;
 
 constexpr double kInverseFactorial[kPhis + 1] = {1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0};
@@ -104,10 +118,19 @@ struct PhiSet {
   Mat3 f[kPhis];
 };
 
+/// The options of the adaptive loop a fast finger is handed to.
+PlantOptions adaptiveErk(PlantOptions o) {
+  o.integrator = Integrator::erk;
+  o.erk_fixed_steps_per_sample = 0;
+  return o;
+}
+
 class EtdStepper final : public Stepper {
  public:
   EtdStepper(const PlantOptions& o, const PlantDynamics& dynamics)
-      : dyn_(dynamics), steps_per_sample_(o.etd_steps_per_sample) {
+      : dyn_(dynamics),
+        steps_per_sample_(o.etd_steps_per_sample),
+        adaptive_(makeOwnErkStepper(adaptiveErk(o), dynamics)) {
     clear();
   }
 
@@ -121,21 +144,26 @@ class EtdStepper final : public Stepper {
     tmp_.setZero();
     first_valid_ = false;
     lin_valid_ = false;
+    switched_ = false;
+    adaptive_->clear();
     flag_name_.clear();
   }
 
   void restart(const SegmentRequest& r) override {
+    if (switched_) return restartAdaptive(r);
     t_ = r.t0_s;
     t0_ = r.t0_s;
     const double length = r.t_stop_s - r.t0_s;
     const JointVector<double> theta(y_[0], y_[1], y_[2]);
     const RelativeTrig<double> trig(theta);
     const Mat3 m = massMatrix(dyn_.model, trig);  // shared by the rate and A
-    // Equal steps ending exactly at t_stop, none longer than dt / N nor
-    // than kExplicitRateStep / rate.
-    const double rate = explicitRate(m, trig);  // 0 at rest: no bound from it
-    const double h_max = rate > 0.0 ? std::min(r.dt_sample_s / steps_per_sample_, kExplicitRateStep / rate)
-                                    : r.dt_sample_s / steps_per_sample_;
+    const double h_max = r.dt_sample_s / steps_per_sample_;
+    const double rate = explicitRate(m, trig);
+    if (rate > kFastRate_1_s || rate * h_max > kExplicitRateStep) {
+      switched_ = true;  // for the rest of the run
+      return restartAdaptive(r);
+    }
+    // Equal steps ending exactly at t_stop, none longer than dt / N.
     n_steps_ = equalSteps(length, h_max);
     h_ = length / static_cast<double>(n_steps_);
     if (!lin_valid_ || dyn_.phase != lin_phase_ ||
@@ -153,6 +181,11 @@ class EtdStepper final : public Stepper {
   }
 
   SegmentEnd advance(double t_stop_s, double& t_reached_s) override {
+    if (switched_) {  // the adaptive loop integrates its copy of the state
+      const SegmentEnd end = adaptive_->advance(t_stop_s, t_reached_s);
+      std::copy(adaptive_->state(), adaptive_->state() + dyn_.n, y_.data());
+      return end;
+    }
     double g_start[kRoots] = {0.0, 0.0};
     if (events_.watching()) dyn_.roots(y_.data(), g_start);
     for (long i = 0; i < n_steps_; ++i) {
@@ -170,15 +203,26 @@ class EtdStepper final : public Stepper {
     return SegmentEnd::reached;
   }
 
-  double internalTime() override { return t_; }
-  void rootsFound(int (&found)[kRoots]) override { events_.found(found); }
-  SegmentCounters counters() override { return counters_; }
-  const char* name() const noexcept override { return "fixed-step exponential ETDRK4"; }
-  std::string flagName() const override { return flag_name_; }
+  double internalTime() override { return switched_ ? adaptive_->internalTime() : t_; }
+  void rootsFound(int (&found)[kRoots]) override {
+    if (switched_) return adaptive_->rootsFound(found);
+    events_.found(found);
+  }
+  SegmentCounters counters() override { return switched_ ? adaptive_->counters() : counters_; }
+  const char* name() const noexcept override {
+    return switched_ ? "adaptive Dormand-Prince ERK (ETD's, after a fast segment)"
+                     : "fixed-step exponential ETDRK4";
+  }
+  std::string flagName() const override { return switched_ ? adaptive_->flagName() : flag_name_; }
   const std::string& lastError() const noexcept override { return none_; }
   const std::string& lastWarning() const noexcept override { return none_; }
 
  private:
+  void restartAdaptive(const SegmentRequest& r) {
+    std::copy(y_.data(), y_.data() + dyn_.n, adaptive_->state());
+    adaptive_->restart(r);
+  }
+
   SegmentEnd fail(double& t_reached_s, const char* flag) {
     flag_name_ = flag;
     t_reached_s = t_;
@@ -330,6 +374,8 @@ class EtdStepper final : public Stepper {
   JointVector<double> lin_theta_ = JointVector<double>::Zero();
 
   PhiSet phi_full_, phi_half_;
+  std::unique_ptr<Stepper> adaptive_;  // the run's stepper once switched_
+  bool switched_ = false;
   DiscreteEvents events_;
   SegmentCounters counters_{};
   std::string flag_name_;

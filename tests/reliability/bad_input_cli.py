@@ -313,7 +313,9 @@ def finger_sweep_cases():
     c.append(("sweep --erk-steps with cvode", "sweep", ["--integrator", "cvode", "--erk-steps", "8"],
               r"^--erk-steps: does not apply"))
     c.append(("sweep --etd-steps 0", "sweep", ["--integrator", "etd", "--etd-steps", "0"], r"^--etd-steps\b"))
-    c.append(("sweep --etd-steps with erk", "sweep", ["--etd-steps", "4"], r"^--etd-steps: does not apply"))
+    c.append(("sweep --etd-steps with erk", "sweep", ["--integrator", "erk", "--etd-steps", "4"],
+              r"^--etd-steps: does not apply"))
+    c.append(("sweep --erk-steps with the default etd", "sweep", ["--erk-steps", "8"], r"^--erk-steps: does not apply"))
     for flag in ["controller", "integrator"]:
         c.append(("sweep --%s bogus" % flag, "sweep", ["--%s" % flag, "bogus"], r"^--%s: expected one of" % flag))
     c.append(("sweep absurd size: dt 1e-12", "sweep", ["--dt", "1e-12"], r"^--dt: .*samples per run.*limit"))

@@ -65,7 +65,10 @@ enum class Integrator : std::uint8_t {
   /// and only the slow rest explicitly, so it needs far fewer steps than
   /// an explicit method for the same accuracy (docs/performance.md, "The
   /// exponential integrator"). No error control: the step count is the
-  /// accuracy setting.
+  /// accuracy setting. A finger that moves so fast that the velocity
+  /// terms ETD takes explicitly dominate (one that has lost its track) is
+  /// handed to the adaptive Dormand-Prince loop, with rtol and atol, until
+  /// the next Plant::reset().
   etd,
 };
 
@@ -170,9 +173,10 @@ struct PlantOptions {
   int erk_fixed_steps_per_sample = 0;
   /// ETD only: the number of equal steps per sample interval (a segment
   /// cut short by an event or the fault's onset gets ceil(N * length / dt)
-  /// of them, as with fixed-step ERK; a segment that starts with the joints
-  /// so fast that the Coriolis terms, which ETD takes explicitly, change
-  /// within a step gets more). Default 3
+  /// of them, as with fixed-step ERK), until a segment starts with the
+  /// joints so fast that the Coriolis terms, which ETD takes explicitly,
+  /// change within a step: from there to the next reset() the plant is
+  /// stepped by the adaptive ERK loop with rtol and atol. Default 3
   /// (accuracy and cost against N: docs/performance.md, "The exponential
   /// integrator"). Between 1 and kMaxErkFixedStepsPerSample, and with
   /// ETD at most max_steps_per_sample.
