@@ -44,6 +44,7 @@ TEST_CASE("ETD matches CVODE on every scenario kind, events included") {
     const ScenarioResult ref = runScenario(ref_o);
     const ScenarioResult r = runScenario(etd(o, 3));
     CHECK(maxAngleDifference(ref, r) < kSweepBound_rad);
+    CHECK(r.stats.adaptive_segments == 0);  // fingers that track: ETD throughout
     CHECK(r.stats.stick_events == ref.stats.stick_events);
     CHECK(r.stats.slip_events == ref.stats.slip_events);
     if (o.drive_through_tendons) CHECK(r.clipped_samples > 0);
@@ -113,7 +114,8 @@ TEST_CASE("ETD hands a flailing finger to the adaptive loop for the rest of the 
   const long steps = plant.stats().steps - before.steps;
   const long rhs = plant.stats().rhs_evals - before.rhs_evals;
   CHECK(steps > 0);
-  CHECK(rhs >= 6 * steps);  // still the adaptive loop
+  CHECK(rhs >= 6 * steps);                        // still the adaptive loop
+  CHECK(plant.stats().adaptive_segments > 1900);  // one per sample, but for the first few
 
   // After a reset: the run of a fresh plant, to the bit, on ETD's steps.
   JointState<double> rest;
@@ -129,6 +131,7 @@ TEST_CASE("ETD hands a flailing finger to the adaptive loop for the rest of the 
   CHECK(plant.state().omega == fresh.state().omega);
   CHECK(plant.stats().steps == 3 * plant.stats().samples);
   CHECK(plant.stats().rhs_evals == 4 * plant.stats().steps);
+  CHECK(plant.stats().adaptive_segments == 0);
 }
 
 // A finger 100 times as viscous as the paper's: the fast mode at about

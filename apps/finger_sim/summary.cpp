@@ -139,6 +139,10 @@ void printSummary(std::ostream& os, const RunFacts& facts, const fingersmc::sim:
      << s.max_steps_in_sample << "), " << s.rhs_evals << " rhs evaluations, " << s.error_test_failures
      << " error-test failures, " << s.root_events << " root events (" << s.stick_events << " stick, "
      << s.slip_events << " slip), " << s.restarts << " restarts\n";
+  if (s.adaptive_segments > 0) {
+    os << "note: the finger moved so fast that ETD handed the run to adaptive ERK for its last "
+       << s.adaptive_segments << " segments\n";
+  }
   if (result.controller_faults > 0) {
     os << "warning: the controller rejected " << result.controller_faults << " measurements (fault flag)\n";
   }

@@ -47,7 +47,9 @@ SUMMARY CSV
   --bounds), controller_faults, clipped_samples and the solver statistics
   steps, rhs_evals, error_test_failures, root_events, stick_events,
   slip_events, max_steps_in_sample. Index 1 is MCP, 2 PIP, 3 DIP. Errors e =
-  theta_ref - theta of the true plant state, every row.
+  theta_ref - theta of the true plant state, every row. With etd, a run whose
+  finger flails (ETD hands it to adaptive ERK partway) is redone from its start
+  by adaptive ERK at the same rtol, and its row is the redone run's.
 
 PROGRESS
   On a terminal, stderr shows the runs done and the time left.

@@ -30,16 +30,17 @@ using fingersmc::cli::UsageError;
 /// the same draw (docs/robustness.md, section 6). CVODE keeps
 /// sim::PlantOptions' default.
 inline constexpr double kSweepErkRtol = 1e-9;
-/// The sweep's ETD steps per sample when --etd-steps is not given: a run
-/// that loses its track amplifies the error of the steps before, so the
-/// sweep needs more of them than finger_sim's paper scenario. With 7 every
-/// run's maxima stayed within half the sweep's 1e-7 deg of a tight run;
-/// with 5, not all within it (docs/robustness.md, section 6).
-inline constexpr int kSweepEtdSteps = 7;
+/// The sweep's ETD steps per sample when --etd-steps is not given. A run
+/// whose finger flails (ETD hands it to the adaptive loop partway) is
+/// redone by the adaptive loop from its start (sweep_runner.cpp), so these
+/// steps integrate the runs that track. With 4 every run's maxima stayed
+/// within the sweep's 1e-7 deg of a tight run, with 3 not
+/// (docs/robustness.md, section 6).
+inline constexpr int kSweepEtdSteps = 4;
 
-/// The sweep's own defaults: ETD at kSweepEtdSteps (kSweepErkRtol after a
-/// fast segment), the fastest path that meets that accuracy with a margin; finger_sim
-/// keeps the library's (CVODE, the reference path).
+/// The sweep's own defaults: ETD at kSweepEtdSteps (the adaptive loop at
+/// kSweepErkRtol for a run that flails), the fastest path that meets that
+/// accuracy; finger_sim keeps the library's (CVODE, the reference path).
 struct SweepOptions : fingersmc::cli::RunSettings {
   SweepOptions() {
     out_path = "finger_sweep.csv";

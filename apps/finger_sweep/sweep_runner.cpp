@@ -72,16 +72,19 @@ namespace {
 /// std::exception, so that runOne's handlers do not make it a row status.
 struct RunAbandoned {};
 
-SweepRow runOneUnlessStopped(const SweepOptions& options,
-                             const fingersmc::PolynomialReference<double>& reference, long run,
-                             const std::atomic<bool>* stop) {
-  SweepRow row;
-  row.run = run;
-  row.draw = drawRun(options.ranges, options.seed, static_cast<std::uint64_t>(run));
+/// One integration of a run's scenario into `row` (its draw set): the
+/// row's figures, or the status of a run that did not finish. `adaptive`:
+/// by the adaptive ERK loop instead of the sweep's integrator.
+SweepRow integrateRun(const SweepOptions& options, const fingersmc::PolynomialReference<double>& reference,
+                      SweepRow row, bool adaptive, const std::atomic<bool>* stop) {
   const double fault_time =
       options.fault_enabled ? row.draw.fault_time_s : std::numeric_limits<double>::infinity();
   try {
-    const sim::ScenarioOptions o = scenarioForRun(options, reference, row.draw);
+    sim::ScenarioOptions o = scenarioForRun(options, reference, row.draw);
+    if (adaptive) {
+      o.plant.integrator = sim::Integrator::erk;
+      o.plant.erk_fixed_steps_per_sample = 0;
+    }
     sim::TrackingAccumulator acc(fault_time);
     // The stop flag is read once a sample: a long run ends within a sample
     // of Ctrl-C instead of running to its end.
@@ -115,6 +118,21 @@ SweepRow runOneUnlessStopped(const SweepOptions& options,
   }
   row.within_bounds = false;
   return row;
+}
+
+SweepRow runOneUnlessStopped(const SweepOptions& options,
+                             const fingersmc::PolynomialReference<double>& reference, long run,
+                             const std::atomic<bool>* stop) {
+  SweepRow row;
+  row.run = run;
+  row.draw = drawRun(options.ranges, options.seed, static_cast<std::uint64_t>(run));
+  const SweepRow first = integrateRun(options, reference, row, false, stop);
+  if (first.stats.adaptive_segments == 0) return first;
+  // ETD handed a finger that flails to the adaptive loop partway. Such a
+  // run amplifies every error of the steps before the hand-over, so the
+  // whole run is redone by the adaptive loop, at the same rtol
+  // (docs/robustness.md, section 6).
+  return integrateRun(options, reference, row, true, stop);
 }
 
 }  // namespace

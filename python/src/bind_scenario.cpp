@@ -80,6 +80,7 @@ nb::dict solverDict(const sim::SolverStats& s) {
   d["slip_events"] = s.slip_events;
   d["restarts"] = s.restarts;
   d["max_steps_in_sample"] = s.max_steps_in_sample;
+  d["adaptive_segments"] = s.adaptive_segments;
   return d;
 }
 

@@ -208,7 +208,12 @@ class EtdStepper final : public Stepper {
     if (switched_) return adaptive_->rootsFound(found);
     events_.found(found);
   }
-  SegmentCounters counters() override { return switched_ ? adaptive_->counters() : counters_; }
+  SegmentCounters counters() override {
+    if (!switched_) return counters_;
+    SegmentCounters c = adaptive_->counters();
+    c.adaptive_after_fast = true;
+    return c;
+  }
   const char* name() const noexcept override {
     return switched_ ? "adaptive Dormand-Prince ERK (ETD's, after a fast segment)"
                      : "fixed-step exponential ETDRK4";

@@ -187,6 +187,7 @@ struct Plant::Impl {
     stats.error_test_failures += c.error_test_failures;
     stats.nonlinear_failures += c.nonlinear_failures;
     stats.jacobian_evals += c.jacobian_evals;
+    if (c.adaptive_after_fast) ++stats.adaptive_segments;
     if (c.steps > 0 && std::isfinite(c.last_step_s) && c.last_step_s > 0.0) step_hint = c.last_step_s;
     return c.steps;
   }

@@ -53,7 +53,8 @@ struct SegmentCounters {
   long error_test_failures = 0;
   long nonlinear_failures = 0;
   long jacobian_evals = 0;
-  double last_step_s = 0.0;  ///< size of the last step taken (0 or non-finite if none)
+  double last_step_s = 0.0;          ///< size of the last step taken (0 or non-finite if none)
+  bool adaptive_after_fast = false;  ///< ETD: this segment was the adaptive loop's
 };
 
 class Stepper {

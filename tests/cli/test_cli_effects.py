@@ -4,6 +4,7 @@
 trace where the flag's effect is known)."""
 
 import math
+import re
 import os
 import subprocess
 import sys
@@ -164,6 +165,13 @@ def effects_of_plant_and_output(b, controllers):
         n = int(next(ln for ln in out.splitlines() if ln.startswith("solver:")).split()[1])
         check(n_per * 960 <= n <= n_per * 960 + 40, f"--integrator etd {args}: {n_per} steps per sample ({n} steps)")
         check(f"{n_per} exponential steps per sample" in out, f"--integrator etd {args}: the summary says so")
+        check("handed the run to adaptive ERK" not in out, f"--integrator etd {args}: a finger that tracks stays on ETD")
+    # A controller so stiff that the finger flails (no angle limit): ETD
+    # hands the run to adaptive ERK, and the summary says for how many segments.
+    _, out, _ = run(["--integrator", "etd", "--lambda", "200", "--max-angle", "none", "--duration", "0.2", "--out",
+                     os.path.join(fresh_dir("eff_etd_fast"), "t.csv")], expect=0)
+    check(re.search(r"^note: the finger moved so fast that ETD handed the run to adaptive ERK for its last [1-9]\d* "
+                    r"segments$", out, re.M) is not None, "--integrator etd: the hand-over to adaptive ERK is reported")
     # --rtol / --atol reach the integrator: looser tolerance, fewer steps.
     def steps(args):
         _, out, _ = run(list(args) + ["--out", os.path.join(fresh_dir("eff_tol"), "t.csv")], expect=0)

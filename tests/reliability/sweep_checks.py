@@ -172,44 +172,49 @@ def check_null_sweep(exe, sim_exe, d):
           "the paper scenario's max errors are spec 7's 0.062/0.188/0.238 deg to 0.01 deg")
 
 
-# The sweep's own defaults: ETD with 7 steps per sample and rtol 1e-9 for
+# The sweep's own defaults: ETD with 4 steps per sample and rtol 1e-9 for
 # the adaptive loop after a fast segment (the fastest settings at which every
 # run stayed within 1e-7 deg of a tight run, docs/robustness.md), not the
 # library's CVODE at 1e-8 that finger_sim keeps, nor ETD's 3 steps.
 def check_defaults(exe, d):
     base = ["--runs", "3", "--duration", "0.3", "--seed", "5", "--quiet"]
     default = sweep(exe, base, os.path.join(d, "default.csv"))
-    explicit = sweep(exe, base + ["--integrator", "etd", "--etd-steps", "7", "--rtol", "1e-9"],
+    explicit = sweep(exe, base + ["--integrator", "etd", "--etd-steps", "4", "--rtol", "1e-9"],
                      os.path.join(d, "explicit.csv"))
     fewer = sweep(exe, base + ["--integrator", "etd", "--etd-steps", "3"], os.path.join(d, "fewer.csv"))
     erk = sweep(exe, base + ["--integrator", "erk", "--rtol", "1e-9"], os.path.join(d, "erk.csv"))
     cvode = sweep(exe, base + ["--integrator", "cvode"], os.path.join(d, "cvode.csv"))
-    check(default == explicit, "the default sweep is --integrator etd --etd-steps 7 --rtol 1e-9, byte for byte")
+    check(default == explicit, "the default sweep is --integrator etd --etd-steps 4 --rtol 1e-9, byte for byte")
     check(default != fewer and default != erk and default != cvode, "... and neither 3 ETD steps, nor ERK, nor CVODE")
 
 
 # Runs that lose their track and flail through stick-slip events amplify
 # every error of the steps before (runs 57, 171 and 401 of seed 1, up to
-# 137 deg off their reference): the default stays within the sweep's 1e-7
-# deg of a tight run on each maximum, while ETD's 3 steps per sample, right
-# for a finger that tracks, do not (measured up to 6.8e-7 deg), so this
-# check can fail.
+# 137 deg off their reference). ETD hands such a run to the adaptive loop
+# partway, and the sweep then redoes the whole run with the adaptive loop:
+# its row is the one of --integrator erk at the same rtol, byte for byte,
+# within the sweep's 1e-7 deg of a tight run on each maximum (ETD's 4
+# steps with the hand-over alone: up to 1.7e-7 deg off). A run that tracks
+# (run 0) keeps ETD's row.
 def check_sensitive_runs(exe, d):
-    def maxima(args, name):
-        rows = list(csv.DictReader(io.StringIO(sweep(exe, args, os.path.join(d, name)).decode())))
-        return [[float(r[c]) for c in r if c.startswith("max_error")] for r in rows]
+    def rows(args, name):
+        return list(csv.DictReader(io.StringIO(sweep(exe, args, os.path.join(d, name)).decode())))
 
-    worst = {}
+    def maxima(rs):
+        return [[float(r[c]) for c in r if c.startswith("max_error")] for r in rs]
+
+    worst, same = 0.0, True
     for run in ["57", "171", "401"]:
         base = ["--runs", "1", "--first-run", run, "--seed", "1", "--quiet"]
-        tight = maxima(base + ["--integrator", "erk", "--rtol", "1e-12", "--atol", "1e-14"], "tight.csv")
-        for label, extra in [("default", []), ("3 steps", ["--etd-steps", "3"])]:
-            got = maxima(base + extra, "fast.csv")
-            diff = max(abs(a - b) for ra, rb in zip(got, tight) for a, b in zip(ra, rb))
-            worst[label] = max(worst.get(label, 0.0), diff)
-    check(worst["default"] < 1e-7,
-          "the default sweep's maxima on three flailing runs within 1e-7 deg of a tight run (%.2g)" % worst["default"])
-    check(worst["3 steps"] > 1e-7, "... which ETD's 3 steps per sample miss (%.2g deg)" % worst["3 steps"])
+        tight = rows(base + ["--integrator", "erk", "--rtol", "1e-12", "--atol", "1e-14"], "tight.csv")
+        got = rows(base, "fast.csv")
+        same = same and got == rows(base + ["--integrator", "erk", "--rtol", "1e-9"], "erk.csv")
+        worst = max([worst] + [abs(a - b) for ra, rb in zip(maxima(got), maxima(tight)) for a, b in zip(ra, rb)])
+    check(same, "a flailing run's row is the adaptive loop's, byte for byte")
+    check(worst < 1e-7, "the default sweep's maxima on three flailing runs within 1e-7 deg of a tight run (%.2g)" % worst)
+    base = ["--runs", "1", "--seed", "1", "--quiet"]
+    check(rows(base, "fast.csv") != rows(base + ["--integrator", "erk", "--rtol", "1e-9"], "erk.csv"),
+          "... while a run that tracks keeps ETD's row")
 
 
 def main():

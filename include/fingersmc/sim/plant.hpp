@@ -211,6 +211,9 @@ struct SolverStats {
   long slip_events = 0;          ///< transitions from sticking to sliding (breakaway)
   long restarts = 0;             ///< integrator (re)initializations
   long max_steps_in_sample = 0;  ///< most internal steps taken in one sample interval
+  /// ETD: segments integrated by the adaptive ERK loop after the finger
+  /// moved fast (Integrator::etd); 0 with the other integrators.
+  long adaptive_segments = 0;
 };
 
 /// Work done on the finger since reset(), when PlantOptions::energy_accounting
