@@ -13,12 +13,13 @@ namespace {
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 template <class Get>
-bool allSame(const std::vector<LoopRow>& f, const std::vector<LoopRow>& h, Get get, const char* what) {
+bool allSame(const char* program, const std::vector<LoopRow>& f, const std::vector<LoopRow>& h, Get get,
+             const char* what) {
   for (std::size_t k = 0; k < f.size(); ++k) {
     const JointVector<double> a = get(f[k]), b = get(h[k]);
     for (int i = 0; i < kJoints; ++i) {
       if (!sameBits(a(i), b(i))) {
-        std::printf("pil_loop: %s differs at sample %zu, joint %d: firmware %.9g, host %.9g\n", what, k, i,
+        std::printf("%s: %s differs at sample %zu, joint %d: firmware %.9g, host %.9g\n", program, what, k, i,
                     a(i), b(i));
         return false;
       }
@@ -45,10 +46,10 @@ double relDiff(const std::vector<LoopRow>& f, const std::vector<LoopRow>& h, Get
 
 }  // namespace
 
-bool compare(const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& host, bool exact,
-             const char* what) {
+bool compare(const char* program, const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& host,
+             bool exact, const char* what) {
   if (firmware.size() != host.size()) {
-    std::printf("pil_loop: %zu firmware samples, %zu host samples\n", firmware.size(), host.size());
+    std::printf("%s: %zu firmware samples, %zu host samples\n", program, firmware.size(), host.size());
     return false;
   }
   auto u = [](const LoopRow& r) { return r.out.u; };
@@ -59,14 +60,16 @@ bool compare(const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& h
   auto theta = [](const LoopRow& r) { return r.x.theta; };
   auto omega = [](const LoopRow& r) { return r.x.omega; };
   if (exact) {
-    const bool ok = allSame(firmware, host, u, "u") && allSame(firmware, host, flexor, "flexor force") &&
-                    allSame(firmware, host, extensor, "extensor force") &&
-                    allSame(firmware, host, sigma, "sigma") && allSame(firmware, host, u_eq, "u_eq_hat") &&
-                    allSame(firmware, host, theta, "theta") && allSame(firmware, host, omega, "omega");
+    const bool ok = allSame(program, firmware, host, u, "u") &&
+                    allSame(program, firmware, host, flexor, "flexor force") &&
+                    allSame(program, firmware, host, extensor, "extensor force") &&
+                    allSame(program, firmware, host, sigma, "sigma") &&
+                    allSame(program, firmware, host, u_eq, "u_eq_hat") &&
+                    allSame(program, firmware, host, theta, "theta") &&
+                    allSame(program, firmware, host, omega, "omega");
     if (ok) {
-      std::printf(
-          "pil_loop: u, forces, sigma, u_eq_hat and the trajectory are bit-equal to %s over %zu samples\n",
-          what, firmware.size());
+      std::printf("%s: u, forces, sigma, u_eq_hat and the trajectory are bit-equal to %s over %zu samples\n",
+                  program, what, firmware.size());
     }
     return ok;
   }
@@ -80,15 +83,15 @@ bool compare(const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& h
     dsigma = std::max(dsigma, (firmware[k].out.sigma - host[k].out.sigma).cwiseAbs().maxCoeff());
   }
   std::printf(
-      "pil_loop: differences to the host: relative u %.2e, forces %.2e, u_eq_hat %.2e (tolerance %.0e); "
+      "%s: differences to the host: relative u %.2e, forces %.2e, u_eq_hat %.2e (tolerance %.0e); "
       "sigma %.2e rad/s (%.1e); theta %.2e rad (%.0e), omega %.2e rad/s (%.0e)\n",
-      du, df, de, kOutputRelTolerance, dsigma, kSigmaTolerance_rad_s, dtheta, kAngleTolerance_rad, domega,
-      kRateTolerance_rad_s);
+      program, du, df, de, kOutputRelTolerance, dsigma, kSigmaTolerance_rad_s, dtheta, kAngleTolerance_rad,
+      domega, kRateTolerance_rad_s);
   // d <= tol is false for a NaN: a NaN fails.
   const bool ok = du <= kOutputRelTolerance && df <= kOutputRelTolerance && de <= kOutputRelTolerance &&
                   dsigma <= kSigmaTolerance_rad_s && dtheta <= kAngleTolerance_rad &&
                   domega <= kRateTolerance_rad_s;
-  if (!ok) std::printf("pil_loop: the firmware's closed loop leaves the tolerance\n");
+  if (!ok) std::printf("%s: the firmware's closed loop leaves the tolerance\n", program);
   return ok;
 }
 

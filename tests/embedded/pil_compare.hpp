@@ -26,10 +26,11 @@ inline constexpr double kRateTolerance_rad_s = 1e-4;
 inline constexpr double kSigmaTolerance_rad_s =
     50.0 * (kAngleTolerance_rad + 2 * 2.384185791015625e-7) + kRateTolerance_rad_s + 2 * 9.5367431640625e-7;
 
-/// Prints the comparison with `host` (named `what`); true when bit-equal
-/// (`exact`) or within tolerance.
-bool compare(const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& host, bool exact,
-             const char* what = "the host's SlidingModeController<float>");
+/// Prints the comparison with `host` (named `what`), each line prefixed
+/// with the calling program's name; true when bit-equal (`exact`) or
+/// within tolerance.
+bool compare(const char* program, const std::vector<LoopRow>& firmware, const std::vector<LoopRow>& host,
+             bool exact, const char* what = "the host's SlidingModeController<float>");
 
 /// Prints the SysTick counts of the steps; with several runs, true only
 /// when every run gave the same count at every sample.

@@ -229,12 +229,13 @@ int main(int argc, char** argv) {
         static_cast<unsigned>(build), n, a.repeat, total_s, loop_s, static_cast<double>(n) / loop_s);
     if (!checkTicks(runs)) return 1;
     if (a.expect == "none") return 0;
-    if (!compare(runs[0], runHost(o), a.expect == "exact")) return 1;
+    if (!compare("pil_loop", runs[0], runHost(o), a.expect == "exact")) return 1;
     // Exact: the firmware also equals the simulator's own float run, as
     // long as the simulator library cannot fuse a*b+c (it is built with the
     // project's flags; a target with FMA, e.g. -march=native, may fuse).
     if (a.expect == "exact") {
-      const bool same = compare(runs[0], runInternalFloat(o), true, "runScenario's float32 controller");
+      const bool same =
+          compare("pil_loop", runs[0], runInternalFloat(o), true, "runScenario's float32 controller");
 #ifndef __FMA__
       if (!same) return 1;
 #endif

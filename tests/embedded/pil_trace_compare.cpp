@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
   try {
     const std::vector<std::string> host = readLines(argv[2]), pil = readLines(argv[3]);
     if (mode == "exact") return compareExact(host, pil);
-    return fingersmc::pil::test::compare(loopRows(pil), loopRows(host), false, "finger_sim --scalar float")
+    return fingersmc::pil::test::compare("pil_trace_compare", loopRows(pil), loopRows(host), false,
+                                         "finger_sim --scalar float")
                ? 0
                : 1;
   } catch (const std::exception& e) {
