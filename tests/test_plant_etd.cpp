@@ -80,10 +80,11 @@ TEST_CASE("ETD converges at fourth order, four right-hand sides per step, N step
 // run to the adaptive Dormand-Prince loop. Against CVODE at rtol 1e-12
 // after 20 samples: within 1e-9 rad, the default rtol's accuracy
 // (measured 3.0e-11 rad; ETD's 3 steps per sample regardless were 2.6e-5
-// rad off). The hand-over lasts the run: two seconds later,
-// with the finger down to a few rad/s, the samples are still adaptive
-// steps (Dormand-Prince: 6 right-hand sides per step, ETD 4). A reset gives the run back to ETD: the same run
-// afterwards equals a fresh plant's to the bit.
+// rad off). The hand-over lasts the run: two seconds later, with the
+// finger down to a few rad/s, the samples are still adaptive steps
+// (Dormand-Prince: 6 right-hand sides per step, ETD 4). A reset gives the
+// run back to ETD: the same run afterwards equals a fresh plant's to the
+// bit.
 TEST_CASE("ETD hands a flailing finger to the adaptive loop for the rest of the run") {
   PlantOptions po;
   po.fault.enabled = false;
