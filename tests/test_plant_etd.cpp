@@ -135,6 +135,47 @@ TEST_CASE("ETD hands a flailing finger to the adaptive loop for the rest of the 
   CHECK(plant.stats().adaptive_segments == 0);
 }
 
+// Without the hand-over, the plant stops at the first fast segment with a
+// flag its caller can act on (finger_sweep redoes such a run), and a reset
+// makes it usable again, on ETD's steps.
+TEST_CASE("ETD without the hand-over stops at the first fast segment") {
+  PlantOptions o;
+  o.fault.enabled = false;
+  o.integrator = Integrator::etd;
+  o.etd_hand_over = false;
+  const JointVector<double> u(1e-3, -5e-4, 2e-4);
+  JointState<double> rest;
+  rest.theta = JointVector<double>(0.3, 0.5, 0.4);
+  Plant plant(o);
+  plant.reset(rest, 0.0);
+  for (int k = 1; k <= 5; ++k) plant.advance(k * 1e-3, u);  // a slow finger: ETD as usual
+  JointState<double> fast = plant.state();
+  fast.omega = JointVector<double>(300.0, -200.0, 250.0);
+  plant.reset(fast, 5e-3);
+  std::string flag;
+  double t_fail = -1.0;
+  try {
+    plant.advance(6e-3, u);
+  } catch (const SimulationError& e) {
+    flag = e.flagName();
+    t_fail = e.time_s();
+  }
+  CHECK(flag == "ETD_FAST_FINGER");
+  CHECK(t_fail == 5e-3);  // the start of the segment it refused
+  plant.reset(rest, 0.0);
+  PlantOptions hand_over = o;
+  hand_over.etd_hand_over = true;
+  Plant fresh(hand_over);
+  fresh.reset(rest, 0.0);
+  for (int k = 1; k <= 20; ++k) {
+    fresh.advance(k * 1e-3, u);
+    plant.advance(k * 1e-3, u);
+  }
+  CHECK(plant.state().theta == fresh.state().theta);
+  CHECK(plant.state().omega == fresh.state().omega);
+  CHECK(plant.stats().adaptive_segments == 0);
+}
+
 // A finger 100 times as viscous as the paper's: the fast mode at about
 // -3.6e5 1/s, 120 times the step of 3 per sample. The exponential step
 // stays within 1e-8 rad of CVODE's BDF at rtol 1e-12 (measured 2.7e-9

@@ -109,6 +109,43 @@ TEMPLATE_TEST_CASE("Trig's sums equal sin and cos of the summed angles", "[trig]
   }
 }
 
+// trigNear() adds to the base's kernel values a correction whose own
+// error is far below theirs: within 1.5 eps absolute of the long double
+// sines and cosines (the kernel's bound is 1 eps), and the sums as in
+// Trig. Beyond kTrigNearBound, and for a NaN, it is Trig(theta) itself.
+TEMPLATE_TEST_CASE("trigNear equals sin and cos of the angles near a base", "[trig]", float, double) {
+  using V = fingersmc::JointVector<TestType>;
+  const TestType eps = std::numeric_limits<TestType>::epsilon();
+  const TestType tol = TestType(1.5) * eps, sum_tol = TestType(8) * eps;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0),
+      step(-fingersmc::kTrigNearBound, fingersmc::kTrigNearBound);
+  for (int i = 0; i < 20000; ++i) {
+    const V base(static_cast<TestType>(angle(rng)), static_cast<TestType>(angle(rng)),
+                 static_cast<TestType>(angle(rng)));
+    const V th = base + V(static_cast<TestType>(step(rng)), static_cast<TestType>(step(rng)),
+                          static_cast<TestType>(step(rng)));
+    const fingersmc::Trig<TestType> t = fingersmc::trigNear(fingersmc::Trig<TestType>(base), base, th);
+    const TestType s[3] = {t.s1, t.s2, t.s3}, c[3] = {t.c1, t.c2, t.c3};
+    for (int j = 0; j < 3; ++j) {
+      CHECK(std::abs(s[j] - static_cast<TestType>(std::sin(static_cast<long double>(th(j))))) <= tol);
+      CHECK(std::abs(c[j] - static_cast<TestType>(std::cos(static_cast<long double>(th(j))))) <= tol);
+    }
+    const long double a123 = static_cast<long double>(th(0)) + th(1) + th(2);
+    CHECK(std::abs(t.s123 - static_cast<TestType>(std::sin(a123))) <= sum_tol);
+    CHECK(std::abs(t.c123 - static_cast<TestType>(std::cos(a123))) <= sum_tol);
+  }
+  const V base(TestType(0.3), TestType(-0.2), TestType(1.1));
+  const fingersmc::Trig<TestType> tb(base);
+  const V far = base + V(TestType(0), TestType(0.07), TestType(0));
+  const fingersmc::Trig<TestType> t_far = fingersmc::trigNear(tb, base, far), t_kernel(far);
+  CHECK(t_far.s2 == t_kernel.s2);
+  CHECK(t_far.c2 == t_kernel.c2);
+  CHECK(t_far.s1 == t_kernel.s1);
+  const V nan(TestType(0.3), std::numeric_limits<TestType>::quiet_NaN(), TestType(1.1));
+  CHECK(std::isnan(fingersmc::trigNear(tb, base, nan).s2));
+}
+
 TEMPLATE_TEST_CASE("sinCosMany equals the scalar kernel bit for bit, on SIMD lanes or not", "[trig]", float,
                    double) {
   std::mt19937_64 rng(2007);

@@ -17,6 +17,10 @@ namespace finger_sweep {
 namespace {
 namespace sim = fingersmc::sim;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The flag of a run that ETD stopped where the finger moved too fast for
+// it (PlantOptions::etd_hand_over = false): the status of a first pass
+// that is redone, never of a row.
+constexpr const char* kEtdFastFinger = "ETD_FAST_FINGER";
 }  // namespace
 
 sim::ScenarioOptions scenarioForRun(const SweepOptions& options,
@@ -85,6 +89,7 @@ SweepRow integrateRun(const SweepOptions& options, const fingersmc::PolynomialRe
       o.plant.integrator = sim::Integrator::erk;
       o.plant.erk_fixed_steps_per_sample = 0;
     }
+    o.plant.etd_hand_over = false;  // such a run is redone (runOneUnlessStopped)
     sim::TrackingAccumulator acc(fault_time);
     // The stop flag is read once a sample: a long run ends within a sample
     // of Ctrl-C instead of running to its end.
@@ -127,11 +132,10 @@ SweepRow runOneUnlessStopped(const SweepOptions& options,
   row.run = run;
   row.draw = drawRun(options.ranges, options.seed, static_cast<std::uint64_t>(run));
   const SweepRow first = integrateRun(options, reference, row, false, stop);
-  if (first.stats.adaptive_segments == 0) return first;
-  // ETD handed a finger that flails to the adaptive loop partway. Such a
-  // run amplifies every error of the steps before the hand-over, so the
-  // whole run is redone by the adaptive loop, at the same rtol
-  // (docs/robustness.md, section 6).
+  if (first.status != kEtdFastFinger) return first;
+  // ETD stopped where the finger started to flail. Such a run amplifies
+  // every error of the steps before, so the whole run is redone by the
+  // adaptive loop, at the same rtol (docs/robustness.md, section 6).
   return integrateRun(options, reference, row, true, stop);
 }
 

@@ -291,6 +291,15 @@ struct Trig : RelativeTrig<Scalar> {
     const Scalar x[3] = {theta(0), theta(1), theta(2)};
     Scalar s[3], c[3];
     detail::sinCosMany(x, s, c);
+    set(s, c);
+  }
+
+  /// From the sines and cosines of the three joint angles, computed
+  /// elsewhere (trigNear()).
+  Trig(const Scalar (&s)[3], const Scalar (&c)[3]) noexcept { set(s, c); }
+
+ private:
+  void set(const Scalar (&s)[3], const Scalar (&c)[3]) noexcept {
     s1 = s[0];
     c1 = c[0];
     this->s2 = s[1];
@@ -304,5 +313,51 @@ struct Trig : RelativeTrig<Scalar> {
     c123 = c12 * this->c3 - s12 * this->s3;
   }
 };
+
+namespace detail {
+/// sin(x + d) and cos(x + d) from s0 = sin x, c0 = cos x (trigNear()).
+template <class Scalar>
+inline void sinCosNear(Scalar s0, Scalar c0, Scalar d, Scalar& s, Scalar& c) noexcept {
+  const Scalar d2 = d * d;
+  const Scalar sin_d =
+      d + d * d2 *
+              (Scalar(-1.0 / 6) +
+               d2 * (Scalar(1.0 / 120) + d2 * (Scalar(-1.0 / 5040) + d2 * Scalar(1.0 / 362880))));
+  const Scalar cos_d_m1 =
+      d2 * (Scalar(-0.5) + d2 * (Scalar(1.0 / 24) + d2 * (Scalar(-1.0 / 720) + d2 * Scalar(1.0 / 40320))));
+  s = s0 + (s0 * cos_d_m1 + c0 * sin_d);
+  c = c0 + (c0 * cos_d_m1 - s0 * sin_d);
+}
+}  // namespace detail
+
+/// The largest |theta_i - theta_near_i| at which trigNear() takes the
+/// addition theorems. There the series of sin d and cos d - 1 below are
+/// exact to the last bit: the first terms left out, d^11 / 11! and
+/// d^10 / 10!, are below 2e-21 and 3e-19.
+inline constexpr double kTrigNearBound = 1.0 / 16.0;
+
+/// Trig(theta), from the Trig `near` of a configuration theta_near close to
+/// it: each joint's sine and cosine by the addition theorems,
+///   sin(x + d) = sin x + (sin x (cos d - 1) + cos x sin d),
+///   cos(x + d) = cos x + (cos x (cos d - 1) - sin x sin d),
+/// d = theta_i - theta_near_i, with sin d and cos d - 1 from their Taylor
+/// series: within 1.5 eps of the exact values, absolute, where the kernel
+/// is within 1 eps (tests/test_trig.cpp), for fewer instructions and a
+/// shorter chain of them; for the stages of an integrator step, which stay
+/// near the step's start. Where any |d| exceeds kTrigNearBound (or is not
+/// finite), Trig(theta) itself.
+template <class Scalar>
+Trig<Scalar> trigNear(const Trig<Scalar>& near, const JointVector<Scalar>& theta_near,
+                      const JointVector<Scalar>& theta) noexcept {
+  const JointVector<Scalar> d = theta - theta_near;
+  if (!(d.cwiseAbs().maxCoeff() <= static_cast<Scalar>(kTrigNearBound))) return Trig<Scalar>(theta);
+  // Scalar code, one independent chain per joint: the out-of-order core
+  // interleaves them, and no SIMD vector is assembled through memory.
+  Scalar s[3], c[3];
+  detail::sinCosNear(near.s1, near.c1, d(0), s[0], c[0]);
+  detail::sinCosNear(near.s2, near.c2, d(1), s[1], c[1]);
+  detail::sinCosNear(near.s3, near.c3, d(2), s[2], c[2]);
+  return Trig<Scalar>(s, c);
+}
 
 }  // namespace fingersmc

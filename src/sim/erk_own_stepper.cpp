@@ -37,6 +37,7 @@
 #include <string>
 
 #include "discrete_events.hpp"
+#include "stage_trig.hpp"
 #include "stepper.hpp"
 
 namespace fingersmc::sim::detail {
@@ -50,7 +51,7 @@ constexpr double kErrorExponent = -0.2;
 constexpr double kMinFactor = 0.2;
 constexpr double kMaxFactor = 5.0;
 
-using State = Eigen::Matrix<double, kMaxStates, 1>;
+using State = Eigen::Matrix<double, kPaddedStates, 1>;
 
 /// The Dormand-Prince 5(4) table, copied out of SUNDIALS': the weights b
 /// of the 5th-order solution and e = b - d, d those of the embedded 4th.
@@ -99,6 +100,7 @@ class OwnErkStepper final : public Stepper {
     for (State& k : k_) k.setZero();  // entries past dynamics.n stay 0
     first_valid_ = false;
     h_proposed_ = 0.0;
+    stage_trig_.clear();
     flag_name_.clear();
   }
 
@@ -266,12 +268,13 @@ class OwnErkStepper final : public Stepper {
   /// other stages into k_[1..]. False if a right-hand side failed.
   bool step(double h, State& out) {
     const Tableau& tb = tableau();
+    stage_trig_.rebaseIfFar(y_.data());
     for (int i = 1; i < kStages; ++i) {
       stage_ = y_;
       for (int j = 0; j < i; ++j)
         if (tb.a[i][j] != 0.0) stage_ += (h * tb.a[i][j]) * k_[j];
       ++counters_.rhs_evals;
-      if (dyn_.rhs(stage_.data(), k_[i].data()) != 0) return false;
+      if (dyn_.rhs(stage_.data(), k_[i].data(), stage_trig_.at(stage_.data())) != 0) return false;
     }
     if (tb.fsal) {
       out = stage_;  // the last stage's argument is y_new itself
@@ -305,6 +308,7 @@ class OwnErkStepper final : public Stepper {
   State stage_ = State::Zero();
   State k_[kStages];
   bool first_valid_ = false;  // k_[0] == f(y_)
+  StageTrig stage_trig_;      // based near the step's start
   double t_ = 0.0, t0_ = 0.0, h_ = 0.0;
   long n_steps_ = 0;         // fixed mode: steps in the segment
   double h_proposed_ = 0.0;  // adaptive: the next step (0: none yet)

@@ -45,26 +45,34 @@
 // consistent, whatever the decomposition's rounding. For the block L,
 // phi_k(tau L) = [[I/k!, tau phi_(k+1)(-tau A)], [0, phi_k(-tau A)]], and
 // the energy states (zero rows of L) see the scalars 1/k!: for them the
-// method is the classical fourth-order Runge-Kutta quadrature.
+// method is the classical fourth-order Runge-Kutta quadrature. The stages
+// are formed with the velocities in the eigenbasis, q = V^-1 omega, where
+// each phi_k is a diagonal: two products with V per stage, whatever its
+// number of terms (PhiSet), instead of two 3x3 matrices per term.
+//
+// Without the hand-over (PlantOptions::etd_hand_over = false), the
+// segment where the switch would happen fails with the flag
+// "ETD_FAST_FINGER" instead, for a caller that redoes the run another way.
 //
 // Events: located on the discrete solution as in the own ERK loop: a
 // bracketed root solve in which each trial re-takes the step from its
 // start with the shorter length (discrete_events.hpp).
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "discrete_events.hpp"
+#include "stage_trig.hpp"
 #include "stepper.hpp"
 
 namespace fingersmc::sim::detail {
 namespace {
 
-using State = Eigen::Matrix<double, kMaxStates, 1>;
+using State = Eigen::Matrix<double, kPaddedStates, 1>;
 using Mat3 = Eigen::Matrix3d;
 using Vec3 = Eigen::Vector3d;
 
@@ -85,16 +93,31 @@ constexpr double kExplicitRateStep = 0.02;
 
 constexpr double kInverseFactorial[kPhis + 1] = {1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0};
 
+/// 1/(j + 4)!, j = 0 .. kPhi4Terms - 1: the coefficients of phi_4's Taylor
+/// series. 20 terms: for |z| < 2 the remainder is below 2^20 / 24! < 1e-17.
+constexpr int kPhi4Terms = 20;
+constexpr std::array<double, kPhi4Terms> phi4Coefficients() {
+  std::array<double, kPhi4Terms> c{};
+  double f = 24.0;  // 4!
+  for (int j = 0; j < kPhi4Terms; ++j) {
+    c[static_cast<std::size_t>(j)] = 1.0 / f;
+    f *= static_cast<double>(j + 5);
+  }
+  return c;
+}
+constexpr std::array<double, kPhi4Terms> kPhi4Coefficients = phi4Coefficients();
+
 /// phi_0(z) .. phi_4(z), phi_0 = exp, phi_(k+1)(z) = (phi_k(z) - 1/k!) / z.
 /// For |z| < 2, where that recurrence would cancel: phi_4 by its Taylor
-/// series sum_j z^j / (j + 4)! (20 terms: the remainder is below
-/// 2^20 / 24! < 1e-17), then the others downwards, phi_k = z phi_(k+1) +
-/// 1/k!, which does not. Beyond, the recurrence upwards from exp.
+/// series, in Horner's form over the constant coefficients (no division:
+/// a chain of divisions was most of a segment's set-up), then the others
+/// downwards, phi_k = z phi_(k+1) + 1/k!, which does not cancel. Beyond,
+/// the recurrence upwards from exp.
 void phiFunctions(double z, double (&phi)[kPhis]) noexcept {
   if (std::abs(z) < 2.0) {
-    double s = 1.0;  // Horner: term j has the factor z / (j + 4)
-    for (int j = 20; j >= 1; --j) s = 1.0 + s * z / static_cast<double>(j + 4);
-    phi[kPhis - 1] = s * kInverseFactorial[kPhis - 1];
+    double s = kPhi4Coefficients[kPhi4Terms - 1];
+    for (int j = kPhi4Terms - 2; j >= 0; --j) s = kPhi4Coefficients[static_cast<std::size_t>(j)] + s * z;
+    phi[kPhis - 1] = s;
     for (int k = kPhis - 2; k >= 0; --k) phi[k] = z * phi[k + 1] + kInverseFactorial[k];
     return;
   }
@@ -112,10 +135,25 @@ struct LinearPart {
   Vec3 d = Vec3::Zero();
 };
 
-/// phi_0 .. phi_4 of (-tau A), for one length tau.
+/// The phi-functions of one length tau in A's eigenbasis, phi_k(-tau A) =
+/// V diag(f_k) V^-1, scaled as the stages use them. Every term of a stage
+/// is s phi_k(tau L) v with the scale s = 1 for k = 0 and s = tau for k >= 1,
+/// and with q = V^-1 v_omega its blocks are
+///   theta:  s v_theta / k!  +  V (s tau f_(k+1) q),
+///   omega:  V (s f_k q),
+///   energy: s v_energy / k!  (the zero rows of L),
+/// so the two factors below are all a term needs, and a stage takes two
+/// products with V whatever its number of terms.
 struct PhiSet {
   double tau = 0.0;
-  Mat3 f[kPhis];
+  Vec3 theta[kPhis - 1];  // s tau f_(k+1), k = 0 .. 3
+  Vec3 omega[kPhis - 1];  // s f_k
+};
+
+/// The blocks of a vector of the state that the stages combine: its angles,
+/// its energies and its velocities in A's eigenbasis.
+struct Blocks {
+  Vec3 theta, energy, q;
 };
 
 /// The options of the adaptive loop a fast finger is handed to.
@@ -130,6 +168,7 @@ class EtdStepper final : public Stepper {
   EtdStepper(const PlantOptions& o, const PlantDynamics& dynamics)
       : dyn_(dynamics),
         steps_per_sample_(o.etd_steps_per_sample),
+        hand_over_(o.etd_hand_over),
         adaptive_(makeOwnErkStepper(adaptiveErk(o), dynamics)) {
     clear();
   }
@@ -141,10 +180,10 @@ class EtdStepper final : public Stepper {
     for (State& k : n_) k.setZero();
     for (State& u : u_) u.setZero();
     y_new_.setZero();
-    tmp_.setZero();
     first_valid_ = false;
     lin_valid_ = false;
     switched_ = false;
+    too_fast_ = false;
     adaptive_->clear();
     flag_name_.clear();
   }
@@ -155,11 +194,16 @@ class EtdStepper final : public Stepper {
     t0_ = r.t0_s;
     const double length = r.t_stop_s - r.t0_s;
     const JointVector<double> theta(y_[0], y_[1], y_[2]);
-    const RelativeTrig<double> trig(theta);
-    const Mat3 m = massMatrix(dyn_.model, trig);  // shared by the rate and A
+    const Trig<double>& trig = stage_trig_.rebase(y_.data());  // the stages' sines and cosines start here
+    const Mat3 m = massMatrix(dyn_.model, trig);               // shared by the rate and A
     const double h_max = r.dt_sample_s / steps_per_sample_;
     const double rate = explicitRate(m, trig);
+    too_fast_ = false;
     if (rate > kFastRate_1_s || rate * h_max > kExplicitRateStep) {
+      if (!hand_over_) {  // advance() stops the run (PlantOptions::etd_hand_over)
+        too_fast_ = true;
+        return;
+      }
       switched_ = true;  // for the rest of the run
       return restartAdaptive(r);
     }
@@ -186,6 +230,7 @@ class EtdStepper final : public Stepper {
       std::copy(adaptive_->state(), adaptive_->state() + dyn_.n, y_.data());
       return end;
     }
+    if (too_fast_) return fail(t_reached_s, "ETD_FAST_FINGER");
     double g_start[kRoots] = {0.0, 0.0};
     if (events_.watching()) dyn_.roots(y_.data(), g_start);
     for (long i = 0; i < n_steps_; ++i) {
@@ -250,7 +295,10 @@ class EtdStepper final : public Stepper {
   }
 
   /// A of the segment's start (mass matrix `mass`) and phase, and its
-  /// eigen-decomposition.
+  /// eigen-decomposition. The triangular factor comes from the unrolled
+  /// LDL^T, M = L_u D L_u^T, so L = L_u D^1/2 and L^-1 = D^-1/2 L_u^-1 in
+  /// closed form (Eigen's triangular solves take a generic, dynamic-size
+  /// kernel for these 3x3 products).
   void linearize(Mat3 m) {
     Vec3 b = dyn_.model.params().viscous_Nms;
     if (dyn_.phase == PipPhase::stuck) {  // the PIP is held: free joints only
@@ -259,17 +307,25 @@ class EtdStepper final : public Stepper {
       m(1, 1) = 1.0;
       b(1) = 0.0;
     }
-    const Eigen::LLT<Mat3> llt(m);
-    const Mat3 l = llt.matrixL();
+    const Ldlt3<double> f(m);
+    Mat3 lu_inv;
+    lu_inv << 1.0, 0.0, 0.0,  //
+        -f.l21, 1.0, 0.0,     //
+        f.l21 * f.l32 - f.l31, -f.l32, 1.0;
+    const Vec3 sqrt_d(std::sqrt(f.d1), std::sqrt(f.d2), std::sqrt(f.d3));
+    const Mat3 l_inv = sqrt_d.cwiseInverse().asDiagonal() * lu_inv;
+    Mat3 l_t;                                                // L^T = D^1/2 L_u^T
+    l_t << sqrt_d(0), sqrt_d(0) * f.l21, sqrt_d(0) * f.l31,  //
+        0.0, sqrt_d(1), sqrt_d(1) * f.l32,                   //
+        0.0, 0.0, sqrt_d(2);
     // K = L^-1 B L^-T, symmetric positive semi-definite.
-    const Mat3 x = l.triangularView<Eigen::Lower>().solve(Mat3(b.asDiagonal()));
-    Mat3 k = l.triangularView<Eigen::Lower>().solve(x.transpose()).transpose();
+    Mat3 k = l_inv * b.asDiagonal() * l_inv.transpose();
     k = 0.5 * (k + k.transpose()).eval();
     Eigen::SelfAdjointEigenSolver<Mat3> es;
     es.computeDirect(k);
     lin_.d = es.eigenvalues().cwiseMax(0.0);
-    lin_.v = l.transpose().triangularView<Eigen::Upper>().solve(es.eigenvectors());
-    lin_.v_inv = es.eigenvectors().transpose() * l.transpose();
+    lin_.v = l_inv.transpose() * es.eigenvectors();
+    lin_.v_inv = es.eigenvectors().transpose() * l_t;
     lin_.a = lin_.v * lin_.d.asDiagonal() * lin_.v_inv;
   }
 
@@ -277,8 +333,11 @@ class EtdStepper final : public Stepper {
     out.tau = tau;
     double phi[3][kPhis];
     for (int i = 0; i < 3; ++i) phiFunctions(-tau * lin_.d[i], phi[i]);
-    for (int k = 0; k < kPhis; ++k)
-      out.f[k] = lin_.v * Vec3(phi[0][k], phi[1][k], phi[2][k]).asDiagonal() * lin_.v_inv;
+    for (int k = 0; k + 1 < kPhis; ++k) {
+      const double scale = k == 0 ? 1.0 : tau;
+      out.theta[k] = scale * tau * Vec3(phi[0][k + 1], phi[1][k + 1], phi[2][k + 1]);
+      out.omega[k] = scale * Vec3(phi[0][k], phi[1][k], phi[2][k]);
+    }
   }
 
   void setPhis(double h) noexcept {
@@ -287,18 +346,24 @@ class EtdStepper final : public Stepper {
     phiSet(0.5 * h, phi_half_);
   }
 
-  /// out += scale * phi_k(tau L) v (k < kPhis - 1: the theta block needs phi_(k+1)).
-  void addPhi(const PhiSet& p, int k, double scale, const State& v, State& out) const noexcept {
-    const Vec3 w = v.segment<3>(3);
-    out.segment<3>(0) += scale * (kInverseFactorial[k] * v.segment<3>(0) + p.tau * (p.f[k + 1] * w));
-    out.segment<3>(3) += scale * (p.f[k] * w);
-    for (int i = kStates; i < dyn_.n; ++i) out[i] += scale * kInverseFactorial[k] * v[i];
+  Blocks blocks(const State& v) const noexcept {
+    return {v.segment<3>(0), v.segment<3>(6), lin_.v_inv * v.segment<3>(3)};
+  }
+
+  /// A stage's state from its blocks: the direct parts of theta and the
+  /// energies, and the eigenbasis sums of theta and omega.
+  void assemble(const Vec3& theta, const Vec3& energy, const Vec3& theta_modal, const Vec3& omega_modal,
+                State& out) const noexcept {
+    out.segment<3>(0) = theta + lin_.v * theta_modal;
+    out.segment<3>(3) = lin_.v * omega_modal;
+    out.segment<3>(6) = energy;
   }
 
   /// N(y) = f(y) - L y into out; false if the right-hand side failed.
   bool nonlinear(const State& y, State& out) {
     ++counters_.rhs_evals;
-    if (dyn_.rhs(y.data(), out.data()) != 0) return false;
+    // The stages stay within a sample's motion of the segment's start.
+    if (dyn_.rhs(y.data(), out.data(), stage_trig_.at(y.data())) != 0) return false;
     out.segment<3>(0) -= y.segment<3>(3);
     out.segment<3>(3) += lin_.a * y.segment<3>(3);
     return true;
@@ -317,37 +382,49 @@ class EtdStepper final : public Stepper {
     first_valid_ = false;  // N at the new state: the next step's first stage
   }
 
-  /// One ETDRK4 step of length h from y_ (n_[0] = N(y_) given) into out.
+  /// One ETDRK4 step of length h from y_ (n_[0] = N(y_) given) into out,
+  /// by the blocks of PhiSet: a term s phi_k(tau L) v adds s v / k! to the
+  /// direct parts, theta[k] q and omega[k] q to the eigenbasis sums.
   bool step(double h, State& out) {
     setPhis(h);
-    const PhiSet& half = phi_half_;
-    const PhiSet& full = phi_full_;
+    const PhiSet& p = phi_half_;
     const double hh = 0.5 * h;
+    const Blocks y = blocks(y_);
+    Blocks n[4];
+    n[0] = blocks(n_[0]);
     // a = phi_0(h/2 L) y + h/2 phi_1(h/2 L) N(y)
-    u_[0].setZero();
-    addPhi(half, 0, 1.0, y_, u_[0]);
-    tmp_ = u_[0];  // phi_0(h/2 L) y, shared by b
-    addPhi(half, 1, hh, n_[0], u_[0]);
+    const Vec3 y_theta = p.theta[0].cwiseProduct(y.q), y_omega = p.omega[0].cwiseProduct(y.q);  // shared by b
+    Vec3 a_omega = y_omega + p.omega[1].cwiseProduct(n[0].q);
+    assemble(y.theta + hh * n[0].theta, y.energy + hh * n[0].energy,
+             y_theta + p.theta[1].cwiseProduct(n[0].q), a_omega, u_[0]);
     if (!nonlinear(u_[0], n_[1])) return false;
+    n[1] = blocks(n_[1]);
     // b = phi_0(h/2 L) y + h/2 phi_1(h/2 L) N(a)
-    u_[1] = tmp_;
-    addPhi(half, 1, hh, n_[1], u_[1]);
+    assemble(y.theta + hh * n[1].theta, y.energy + hh * n[1].energy,
+             y_theta + p.theta[1].cwiseProduct(n[1].q), y_omega + p.omega[1].cwiseProduct(n[1].q), u_[1]);
     if (!nonlinear(u_[1], n_[2])) return false;
-    // c = phi_0(h/2 L) a + h/2 phi_1(h/2 L) (2 N(b) - N(y))
-    u_[2].setZero();
-    addPhi(half, 0, 1.0, u_[0], u_[2]);
-    tmp_ = 2.0 * n_[2] - n_[0];
-    addPhi(half, 1, hh, tmp_, u_[2]);
+    n[2] = blocks(n_[2]);
+    // c = phi_0(h/2 L) a + h/2 phi_1(h/2 L) (2 N(b) - N(y)); a's q is
+    // a_omega, the eigenbasis sum its velocities are V times.
+    const Vec3 m_theta = 2.0 * n[2].theta - n[0].theta, m_q = 2.0 * n[2].q - n[0].q;
+    assemble(u_[0].segment<3>(0) + hh * m_theta, u_[0].segment<3>(6) + hh * (2.0 * n[2].energy - n[0].energy),
+             p.theta[0].cwiseProduct(a_omega) + p.theta[1].cwiseProduct(m_q),
+             p.omega[0].cwiseProduct(a_omega) + p.omega[1].cwiseProduct(m_q), u_[2]);
     if (!nonlinear(u_[2], n_[3])) return false;
+    n[3] = blocks(n_[3]);
     // y+ = phi_0(hL) y + h [phi_1 N(y) + phi_2 (-3 N(y) + 2 N(a) + 2 N(b) - N(c))
     //                       + phi_3 4 (N(y) - N(a) - N(b) + N(c))]
-    out.setZero();
-    addPhi(full, 0, 1.0, y_, out);
-    addPhi(full, 1, h, n_[0], out);
-    tmp_ = -3.0 * n_[0] + 2.0 * (n_[1] + n_[2]) - n_[3];
-    addPhi(full, 2, h, tmp_, out);
-    tmp_ = 4.0 * (n_[0] - n_[1] - n_[2] + n_[3]);
-    addPhi(full, 3, h, tmp_, out);
+    const PhiSet& f = phi_full_;
+    auto p2 = [&n](const Vec3 Blocks::*b) { return -3.0 * n[0].*b + 2.0 * (n[1].*b + n[2].*b) - n[3].*b; };
+    auto p3 = [&n](const Vec3 Blocks::*b) { return 4.0 * (n[0].*b - n[1].*b - n[2].*b + n[3].*b); };
+    const Vec3 q2 = p2(&Blocks::q), q3 = p3(&Blocks::q);
+    assemble(y.theta + h * (n[0].theta + 0.5 * p2(&Blocks::theta) + (1.0 / 6.0) * p3(&Blocks::theta)),
+             y.energy + h * (n[0].energy + 0.5 * p2(&Blocks::energy) + (1.0 / 6.0) * p3(&Blocks::energy)),
+             f.theta[0].cwiseProduct(y.q) + f.theta[1].cwiseProduct(n[0].q) + f.theta[2].cwiseProduct(q2) +
+                 f.theta[3].cwiseProduct(q3),
+             f.omega[0].cwiseProduct(y.q) + f.omega[1].cwiseProduct(n[0].q) + f.omega[2].cwiseProduct(q2) +
+                 f.omega[3].cwiseProduct(q3),
+             out);
     return true;
   }
 
@@ -365,9 +442,10 @@ class EtdStepper final : public Stepper {
 
   const PlantDynamics& dyn_;
   int steps_per_sample_;
+  bool hand_over_;         // PlantOptions::etd_hand_over
+  bool too_fast_ = false;  // without hand_over_: the segment to refuse
   State y_ = State::Zero();
   State y_new_ = State::Zero();
-  State tmp_ = State::Zero();
   State n_[4];  // N at the stage arguments y, a, b, c
   State u_[3];  // the stage arguments a, b, c
   bool first_valid_ = false;
@@ -377,6 +455,7 @@ class EtdStepper final : public Stepper {
   bool lin_valid_ = false;
   PipPhase lin_phase_ = PipPhase::no_fault;
   JointVector<double> lin_theta_ = JointVector<double>::Zero();
+  StageTrig stage_trig_;  // based at the segment's start
 
   PhiSet phi_full_, phi_half_;
   std::unique_ptr<Stepper> adaptive_;  // the run's stepper once switched_

@@ -23,6 +23,10 @@ constexpr int kStates = 6;        // theta (3), omega (3)
 constexpr int kEnergyStates = 3;  // input work, viscous loss, fault work
 constexpr int kRoots = 2;         // see PlantDynamics::roots()
 constexpr int kMaxStates = kStates + kEnergyStates;
+/// The own loops' state vectors, kMaxStates rounded up to an even length:
+/// Eigen vectorizes a fixed-size vector of doubles only then (SSE2 takes
+/// two at a time). The entries past PlantDynamics::n stay 0.
+constexpr int kPaddedStates = (kMaxStates + 1) / 2 * 2;
 
 /// The root functions a stepper watches during one segment, and the
 /// direction of each crossing that counts (-1 falling, +1 rising, 0 both).
@@ -71,6 +75,9 @@ struct PlantDynamics {
   /// ydot = f(y) for the n entries of y. Returns 0, or 1 (recoverable:
   /// the integrator retries with a smaller step) for a non-finite result.
   int rhs(const double* y, double* ydot) const noexcept;
+  /// The same, with the sines and cosines of y's angles given (`trig`,
+  /// which the caller may take from a nearby state: trigNear()).
+  int rhs(const double* y, double* ydot, const Trig<double>& trig) const noexcept;
 
   /// Root functions (spec 3) into g[kRoots]: sliding: g0 = th2' (the
   /// stop), g1 = 1; stuck: g0 = mu - f, g1 = mu + f (breakaway at f = +mu
@@ -115,11 +122,15 @@ inline double PlantDynamics::faultTorqueIn(PipPhase ph, double sign, const Joint
 }
 
 FINGERSMC_SIM_ALWAYS_INLINE int PlantDynamics::rhs(const double* y, double* dd) const noexcept {
+  return rhs(y, dd, Trig<double>(JointVector<double>(y[0], y[1], y[2])));
+}
+
+FINGERSMC_SIM_ALWAYS_INLINE int PlantDynamics::rhs(const double* y, double* dd,
+                                                   const Trig<double>& tr) const noexcept {
   const JointVector<double> theta(y[0], y[1], y[2]);
   JointVector<double> omega(y[3], y[4], y[5]);
   const bool stuck = phase == PipPhase::stuck;
   if (stuck) omega(1) = 0.0;
-  const Trig<double> tr(theta);
   const JointVector<double> h =
       u - coriolisVector(model, tr, omega) - gravityVector(model, tr);  // paper eq. (1)
   const Ldlt3<double> L(massMatrix(model, tr));

@@ -181,6 +181,14 @@ struct PlantOptions {
   /// integrator"). Between 1 and kMaxErkFixedStepsPerSample, and with
   /// ETD at most max_steps_per_sample.
   int etd_steps_per_sample = 3;
+  /// ETD only: what the plant does at the first segment where the finger
+  /// moves too fast for ETD (see etd_steps_per_sample). true (default):
+  /// the adaptive ERK loop takes over until reset(). false: advance()
+  /// stops there with a SimulationError whose flagName() is
+  /// "ETD_FAST_FINGER", for a caller that integrates such a run another
+  /// way from its start (finger_sweep redoes it by adaptive ERK: such a
+  /// finger's motion amplifies the errors of the ETD steps before it).
+  bool etd_hand_over = true;
   /// CVODE: the same hint. Default false: CVODE restarts at order 1, and a
   /// step sized for the end of the previous sample's higher order is too
   /// long for order 1, so the hint costs nonlinear failures and right-hand
