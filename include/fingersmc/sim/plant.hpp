@@ -176,7 +176,8 @@ struct PlantOptions {
   /// of them, as with fixed-step ERK), until a segment starts with the
   /// joints so fast that the Coriolis terms, which ETD takes explicitly,
   /// change within a step: from there to the next reset() the plant is
-  /// stepped by the adaptive ERK loop with rtol and atol. Default 3
+  /// stepped by the adaptive ERK loop with rtol and atol (or stops: see
+  /// etd_hand_over). Default 3
   /// (accuracy and cost against N: docs/performance.md, "The exponential
   /// integrator"). Between 1 and kMaxErkFixedStepsPerSample, and with
   /// ETD at most max_steps_per_sample.
