@@ -74,16 +74,20 @@ TEST_CASE("adaptive ERK: the error falls with rtol") {
   CHECK(e10 < 1e-10);
 }
 
-// The step carries over: each sample starts with the step the controller
-// proposed at the end of the last one, capped to the sample. The input's
-// jump at a sample excites the fast viscous mode, so that step is often
-// rejected once; a restart from a first guess at every sample (the carry
-// switched off, as ARKODE restarted) is rejected more often still: on the
-// fault-free run 951 rejections against 1349 at nearly equal accepted
-// steps (8473, 8469). At most 80 % of the fresh restart's rejections, and
-// of its right-hand sides, so a carry lost in restart() fails. FSAL:
-// exactly six right-hand sides per step tried, plus one at every restart
-// (the input changes there), so a lost FSAL stage fails.
+// The step carries over: each segment starts with the step the controller
+// proposed after the first step of the last one, capped to the sample.
+// The input's jump at a sample excites the fast viscous mode, so the step
+// a sample ends with is too long for the next start (carried instead, it
+// was rejected at nearly every sample: 951 rejections on the fault-free
+// run), and a restart from a first guess at every sample (the carry
+// switched off, as ARKODE restarted) is rejected more often still (1349);
+// the step after the last start is rejected almost never (3 at rtol 1e-8),
+// at nearly equal accepted steps (8451, 8469). Fewer than 1/20 of the
+// fresh restart's rejections, and at most 90 % of its right-hand sides
+// (measured 86 %; the end-of-sample carry gave 96 %), so a carry lost in
+// restart() or taken from the segment's end fails. FSAL: exactly six
+// right-hand sides per step tried, plus one at every restart (the input
+// changes there), so a lost FSAL stage fails.
 TEST_CASE("adaptive ERK carries its step from sample to sample, FSAL kept") {
   ScenarioOptions o = defaultScenario(paperReference());
   o.plant.fault.enabled = false;
@@ -91,9 +95,9 @@ TEST_CASE("adaptive ERK carries its step from sample to sample, FSAL kept") {
   const SolverStats fresh = runScenario(adaptiveErk(o, 1e-8, false)).stats;
   CHECK(s.rhs_evals == 6 * (s.steps + s.error_test_failures) + s.restarts);
   CHECK(fresh.rhs_evals == 6 * (fresh.steps + fresh.error_test_failures) + fresh.restarts);
-  CHECK(5 * s.error_test_failures < 4 * fresh.error_test_failures);
+  CHECK(20 * s.error_test_failures < fresh.error_test_failures);
   CHECK(s.steps <= fresh.steps + fresh.steps / 100);
-  CHECK(s.rhs_evals < fresh.rhs_evals);
+  CHECK(10 * s.rhs_evals <= 9 * fresh.rhs_evals);
 }
 
 // The stuck phase and the breakaway under a torque ramp (the holding

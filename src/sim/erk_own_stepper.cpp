@@ -10,10 +10,13 @@
 // step's start, with the elementary controller h_new = h clamp(0.9
 // err^(-1/5), 0.2, 5) (the error of the embedded pair is O(h^5); no
 // growth in the step after a rejection); a rejected step is retried with
-// the shorter one. The proposed step carries over from one segment to the
-// next (PlantOptions::erk_step_hint), capped to the sample interval, so a
-// sample starts with the step the last one ended with rather than from a
-// small initial estimate. Each segment is split into equal steps no
+// the shorter one. A segment's first step is the one the controller
+// proposed after the first step of the last segment
+// (PlantOptions::erk_step_hint), capped to the sample interval, not a
+// fresh estimate: the input jumps at every segment's start and excites
+// the fast viscous mode, so the short steps that follow the jump suit the
+// next start, while the long step a segment ends with was rejected there
+// at nearly every sample. Each segment is split into equal steps no
 // longer than the proposal, so that the last one ends exactly on t_stop
 // without a sliver step.
 //
@@ -100,6 +103,7 @@ class OwnErkStepper final : public Stepper {
     for (State& k : k_) k.setZero();  // entries past dynamics.n stay 0
     first_valid_ = false;
     h_proposed_ = 0.0;
+    h_first_next_ = 0.0;
     stage_trig_.clear();
     flag_name_.clear();
   }
@@ -114,7 +118,8 @@ class OwnErkStepper final : public Stepper {
       h_ = length / static_cast<double>(n_steps_);
     } else {
       h_max_ = r.dt_sample_s;
-      if (!carry_step_) h_proposed_ = 0.0;
+      h_proposed_ = carry_step_ ? std::min(h_first_next_, h_max_) : 0.0;
+      first_accepted_ = false;
       rejected_ = false;
     }
     events_.start(r.roots);
@@ -256,6 +261,10 @@ class OwnErkStepper final : public Stepper {
       }
       h_proposed_ = std::min(h * (rejected_ ? std::min(factor, 1.0) : factor), h_max_);
       rejected_ = false;
+      if (!first_accepted_) {  // the next segment starts where this one's first step leads
+        first_accepted_ = true;
+        h_first_next_ = h_proposed_;
+      }
       SegmentEnd event;
       if (crossedInStep(h, g_start, t_reached_s, event)) return event;
       acceptStep(h, t_end);
@@ -310,10 +319,12 @@ class OwnErkStepper final : public Stepper {
   bool first_valid_ = false;  // k_[0] == f(y_)
   StageTrig stage_trig_;      // based near the step's start
   double t_ = 0.0, t0_ = 0.0, h_ = 0.0;
-  long n_steps_ = 0;         // fixed mode: steps in the segment
-  double h_proposed_ = 0.0;  // adaptive: the next step (0: none yet)
-  double h_max_ = 0.0;       // adaptive: the longest step (the sample interval)
-  bool rejected_ = false;    // adaptive: the last try was rejected
+  long n_steps_ = 0;             // fixed mode: steps in the segment
+  double h_proposed_ = 0.0;      // adaptive: the next step (0: none yet)
+  double h_max_ = 0.0;           // adaptive: the longest step (the sample interval)
+  double h_first_next_ = 0.0;    // adaptive: the next segment's first step (0: none yet)
+  bool first_accepted_ = false;  // adaptive: a step of this segment was accepted
+  bool rejected_ = false;        // adaptive: the last try was rejected
   DiscreteEvents events_;
   SegmentCounters counters_{};
   std::string flag_name_;

@@ -152,10 +152,13 @@ struct PlantOptions {
   /// that only a runaway integration hits it.
   long max_steps_per_sample = 5000;
   /// Adaptive ERK: start each segment (sample, or the rest of one after an
-  /// event) with the step the controller proposed at the end of the last
-  /// one, capped to the sample interval, instead of a fresh estimate.
-  /// Default true: fewer rejected steps and right-hand sides than a fresh
-  /// start at every sample (docs/performance.md, "The own adaptive step").
+  /// event) with the step the controller proposed after the first step of
+  /// the last one, capped to the sample interval, instead of a fresh
+  /// estimate: the input jumps at the start of every segment, so the start
+  /// of the last one is the best guess of the next one's.
+  /// Default true: far fewer rejected steps and right-hand sides than a
+  /// fresh start at every sample (docs/performance.md, "The own adaptive
+  /// step" and "The adaptive step's first step").
   bool erk_step_hint = true;
   /// ERK only: take N fixed, equal Dormand-Prince steps per sample
   /// interval instead of adaptive ones (a segment cut short by a stick/slip
