@@ -119,7 +119,6 @@ class OwnErkStepper final : public Stepper {
     } else {
       h_max_ = r.dt_sample_s;
       h_proposed_ = carry_step_ ? std::min(h_first_next_, h_max_) : 0.0;
-      first_accepted_ = false;
       rejected_ = false;
     }
     events_.start(r.roots);
@@ -261,10 +260,7 @@ class OwnErkStepper final : public Stepper {
       }
       h_proposed_ = std::min(h * (rejected_ ? std::min(factor, 1.0) : factor), h_max_);
       rejected_ = false;
-      if (!first_accepted_) {  // the next segment starts where this one's first step leads
-        first_accepted_ = true;
-        h_first_next_ = h_proposed_;
-      }
+      if (t_ == t0_) h_first_next_ = h_proposed_;  // the segment's first step: the next one's start
       SegmentEnd event;
       if (crossedInStep(h, g_start, t_reached_s, event)) return event;
       acceptStep(h, t_end);
@@ -319,12 +315,11 @@ class OwnErkStepper final : public Stepper {
   bool first_valid_ = false;  // k_[0] == f(y_)
   StageTrig stage_trig_;      // based near the step's start
   double t_ = 0.0, t0_ = 0.0, h_ = 0.0;
-  long n_steps_ = 0;             // fixed mode: steps in the segment
-  double h_proposed_ = 0.0;      // adaptive: the next step (0: none yet)
-  double h_max_ = 0.0;           // adaptive: the longest step (the sample interval)
-  double h_first_next_ = 0.0;    // adaptive: the next segment's first step (0: none yet)
-  bool first_accepted_ = false;  // adaptive: a step of this segment was accepted
-  bool rejected_ = false;        // adaptive: the last try was rejected
+  long n_steps_ = 0;           // fixed mode: steps in the segment
+  double h_proposed_ = 0.0;    // adaptive: the next step (0: none yet)
+  double h_max_ = 0.0;         // adaptive: the longest step (the sample interval)
+  double h_first_next_ = 0.0;  // adaptive: the next segment's first step (0: none yet)
+  bool rejected_ = false;      // adaptive: the last try was rejected
   DiscreteEvents events_;
   SegmentCounters counters_{};
   std::string flag_name_;
