@@ -94,7 +94,8 @@ class ControllerBase {
   /// the torque u_k to hold over [t_k, t_k+1) out. A NaN, infinite or
   /// absurd input holds the previous output, leaves the controller's state
   /// untouched and raises fault().
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref) noexcept {
+  FINGERSMC_LANES_FLATTEN JointVector<Scalar> step(const JointState<Scalar>& x,
+                                                   const ReferenceSample<Scalar>& ref) noexcept {
     stepWithTrig(x, ref, typename Derived::StepTrig(x.theta));
     return u_;
   }
@@ -102,8 +103,9 @@ class ControllerBase {
   /// step() that also turns u_k into pull-only tendon forces, sharing the
   /// sines and cosines between the controller's M(th) and R(th). On a
   /// fault the forces hold the pretension.
-  JointVector<Scalar> step(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                           TendonForces<Scalar>& forces) noexcept {
+  FINGERSMC_LANES_FLATTEN JointVector<Scalar> step(const JointState<Scalar>& x,
+                                                   const ReferenceSample<Scalar>& ref,
+                                                   TendonForces<Scalar>& forces) noexcept {
     const typename Derived::StepTrig t(x.theta);
     stepWithTrig(x, ref, t);
     const AllocationOptions<Scalar>& allocation = options_.allocation;
@@ -171,21 +173,25 @@ class ControllerBase {
  private:
   Derived& derived() noexcept { return static_cast<Derived&>(*this); }
 
+  // A step() before any reset() starts the run from its measured angles.
+  // Cold and out of line: it runs once, and step() is flattened.
+  FINGERSMC_LANES_COLD void startLazily(const JointVector<Scalar>& theta) noexcept {
+    reset(theta.allFinite() ? theta : JointVector<Scalar>::Zero());
+  }
+
   void fail(Status why) noexcept {
     fault_ = true;
     ++fault_count_;
     status_ = why;
   }
 
-  // Inlined into both step()s where the build has SIMD lanes: called from
-  // two places, GCC keeps it out of line, and the Trig then goes through
-  // memory (about 35 instructions more per step on x86-64, callgrind,
-  // docs/performance.md). Builds without lanes (the Cortex-M4F) keep the
-  // compiler's choice and their code size.
+  // The body of both step()s, which are flattened where the build has
+  // SIMD lanes (joint_lanes.hpp): otherwise GCC keeps it, the sin/cos
+  // kernel and M(th) out of line, and the Trig goes through memory.
   template <class StepTrig>
-  FINGERSMC_LANES_INLINE void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
-                                           const StepTrig& t) noexcept {
-    if (!started_) reset(x.theta.allFinite() ? x.theta : JointVector<Scalar>::Zero());
+  void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,
+                    const StepTrig& t) noexcept {
+    if (!started_) startLazily(x.theta);
     ++tick_;
     if (!valid_) {
       u_.setZero();

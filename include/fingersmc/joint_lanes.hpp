@@ -15,12 +15,20 @@
 #include <emmintrin.h>
 #endif
 
-/// Forces a hot function inline where the build has SIMD lanes (GCC,
-/// Clang); elsewhere the compiler decides.
+/// Where the build has SIMD lanes (GCC, Clang): FINGERSMC_LANES_FLATTEN
+/// inlines every call in a hot function's body, recursively, because a
+/// translation unit that calls the sin/cos kernel and the M, C and G
+/// helpers from several places gets them out of line and passes their
+/// results through memory; FINGERSMC_LANES_COLD keeps a path that runs
+/// once (a lazy start) out of such a body. Builds without lanes (the
+/// Cortex-M4F) leave the choice to the compiler. Inlining does not change
+/// a result where no multiply-add is contracted (x86-64 without FMA).
 #if defined(FINGERSMC_SIMD_TRIG)
-#define FINGERSMC_LANES_INLINE inline __attribute__((always_inline))
+#define FINGERSMC_LANES_FLATTEN __attribute__((flatten))
+#define FINGERSMC_LANES_COLD __attribute__((noinline, cold))
 #else
-#define FINGERSMC_LANES_INLINE inline
+#define FINGERSMC_LANES_FLATTEN
+#define FINGERSMC_LANES_COLD
 #endif
 
 namespace fingersmc::detail {
@@ -44,10 +52,9 @@ inline Float4 loadFloat3(const float* p) noexcept {
 /// True where the sliding-mode law runs on JointLanes<S>: float, with
 /// packets of four floats (SSE, NEON) or none, where productRowSum() is
 /// the order of this build's Eigen. Other packet sizes (AVX) keep the
-/// Eigen code, and so does double: its lane version was bit-identical in
-/// the tests but, at -O3, GCC 12 dropped a caller's stores to a copied
-/// input sample ahead of it (found by the replay tool's host double run),
-/// so it was taken out.
+/// Eigen code, and so does double: with two doubles to a register its lane
+/// version, bit-identical too, saved nothing measurable
+/// (docs/performance.md).
 template <class S>
 inline constexpr bool kJointLanes = std::is_same_v<S, float> &&
                                     (Eigen::internal::packet_traits<float>::size == 4 ||
@@ -172,9 +179,9 @@ struct JointLanes<S, std::enable_if_t<std::is_same_v<S, double>>> {
   }
 
  private:
-  // Element by element: a memcpy from the vector's storage here was
-  // mis-optimized by GCC 12's scalar replacement of aggregates at -O3 (a
-  // caller's stores to a local JointState were lost).
+  // Element by element. (A memcpy here was once blamed for a moved result
+  // of the replay tool's host double run; the cause was GCC 12 dropping
+  // that tool's rounding of the inputs to float, tests/embedded/replay_tool.cpp.)
   static Double2 loadLanes2(const double* p) noexcept { return Double2{p[0], p[1]}; }
   template <class M>
   static unsigned mask(M a, M b) noexcept {

@@ -51,11 +51,32 @@ constexpr double kInstructionsPerTick = 1e9 / 25e6;
 /// Largest stack a step may use below its caller [bytes] (see reportStack()).
 constexpr std::uint32_t kStackBudgetBytes = 512;
 
-/// The recorded default scenario: inputs (double and rounded to float) and
-/// the closed loop's u_k.
+template <class To, class From>
+JointState<To> castState(const JointState<From>& x) {
+  JointState<To> y;
+  y.theta = x.theta.template cast<To>();
+  y.omega = x.omega.template cast<To>();
+  return y;
+}
+
+template <class To, class From>
+ReferenceSample<To> castReference(const ReferenceSample<From>& r) {
+  ReferenceSample<To> y;
+  y.theta = r.theta.template cast<To>();
+  y.omega = r.omega.template cast<To>();
+  y.alpha = r.alpha.template cast<To>();
+  return y;
+}
+
+/// The recorded default scenario: inputs in double, the same rounded to
+/// float (the firmware's inputs, stored: the host's double run widens
+/// them, because GCC 12's SLP vectorizer at -O3 left elements of a direct
+/// double -> float -> double copy unrounded), and the closed loop's u_k.
 struct Recording {
   std::vector<JointState<double>> state;
   std::vector<ReferenceSample<double>> reference;
+  std::vector<JointState<float>> state_f;
+  std::vector<ReferenceSample<float>> reference_f;
   std::vector<JointVector<double>> u_loop;  // u_k of the closed-loop run (double inputs)
 };
 
@@ -73,25 +94,10 @@ Recording recordDefaultScenario(const std::string& csv) {
     r.reference.push_back(
         options.reference.evaluate(static_cast<double>(k) * options.dt_s));  // spec 7: t_k = k dt
     r.u_loop.push_back(row.u);
+    r.state_f.push_back(castState<float>(r.state.back()));
+    r.reference_f.push_back(castReference<float>(r.reference.back()));
   }
   return r;
-}
-
-template <class Scalar>
-JointState<Scalar> rounded(const JointState<double>& x) {
-  JointState<Scalar> y;
-  y.theta = x.theta.cast<float>().cast<Scalar>();
-  y.omega = x.omega.cast<float>().cast<Scalar>();
-  return y;
-}
-
-template <class Scalar>
-ReferenceSample<Scalar> rounded(const ReferenceSample<double>& r) {
-  ReferenceSample<Scalar> y;
-  y.theta = r.theta.cast<float>().cast<Scalar>();
-  y.omega = r.omega.cast<float>().cast<Scalar>();
-  y.alpha = r.alpha.cast<float>().cast<Scalar>();
-  return y;
 }
 
 /// u_k and the forces of a controller run over the recording's inputs
@@ -104,11 +110,12 @@ struct HostRun {
 template <class Scalar>
 HostRun runOnFloatInputs(const Recording& rec) {
   SlidingModeController<Scalar> c;  // default options (spec 7), as the firmware
-  c.reset(rounded<Scalar>(rec.state[0]).theta);
+  c.reset(rec.state_f[0].theta.template cast<Scalar>());
   HostRun out;
   for (std::size_t k = 0; k < rec.state.size(); ++k) {
     TendonForces<Scalar> f;
-    const JointVector<Scalar> u = c.step(rounded<Scalar>(rec.state[k]), rounded<Scalar>(rec.reference[k]), f);
+    const JointVector<Scalar> u =
+        c.step(castState<Scalar>(rec.state_f[k]), castReference<Scalar>(rec.reference_f[k]), f);
     out.u.push_back(u.template cast<double>());
     TendonForces<double> fd;
     fd.flexor = f.flexor.template cast<double>();
@@ -138,8 +145,8 @@ int generate(const std::string& csv, const std::string& out_path) {
     << "const int kReplaySampleCount = " << rec.state.size() << ";\n\n"
     << "const ReplayInput kReplayInputs[] = {\n";
   for (std::size_t k = 0; k < rec.state.size(); ++k) {
-    const JointState<float> x = rounded<float>(rec.state[k]);
-    const ReferenceSample<float> r = rounded<float>(rec.reference[k]);
+    const JointState<float>& x = rec.state_f[k];
+    const ReferenceSample<float>& r = rec.reference_f[k];
     s << "  {{";
     auto put = [&s](const JointVector<float>& v, bool last) {
       s << hexFloat(v(0)) << ", " << hexFloat(v(1)) << ", " << hexFloat(v(2)) << (last ? "}" : "}, {");
