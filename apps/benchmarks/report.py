@@ -80,10 +80,17 @@ def closed_loop_table(doc):
     print("| run | wall ms / simulated s | CPU ms / simulated s | steps / sample | RHS / sample "
           "| error-test failures | max error vs rtol 1e-12 [rad] |")
     print("|---|---:|---:|---:|---:|---:|---:|")
+
+    def cell(b, key, fmt):
+        # Not every benchmark has every counter (the plain CVODE loop
+        # counts no error-test failures).
+        return format(b[key], fmt) if key in b else "-"
+
     for name, (_, _, b) in m.items():
-        print(f"| `{name.replace('/real_time', '')}` | {b['ms_per_sim_s']:.1f} | {b['cpu_ms_per_sim_s']:.1f} "
-              f"| {b['steps_per_sample']:.1f} | {b['rhs_per_sample']:.1f} | {b['err_test_fails']:.0f} "
-              f"| {b['max_err_rad']:.2e} |")
+        cells = [cell(b, "ms_per_sim_s", ".1f"), cell(b, "cpu_ms_per_sim_s", ".1f"),
+                 cell(b, "steps_per_sample", ".1f"), cell(b, "rhs_per_sample", ".1f"),
+                 cell(b, "err_test_fails", ".0f"), cell(b, "max_err_rad", ".2e")]
+        print(f"| `{name.replace('/real_time', '')}` | " + " | ".join(cells) + " |")
 
 
 def plot_rate(doc, png):
