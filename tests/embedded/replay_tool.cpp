@@ -70,8 +70,9 @@ ReferenceSample<To> castReference(const ReferenceSample<From>& r) {
 
 /// The recorded default scenario: inputs in double, the same rounded to
 /// float (the firmware's inputs, stored: the host's double run widens
-/// them, because GCC 12's SLP vectorizer at -O3 left elements of a direct
-/// double -> float -> double copy unrounded), and the closed loop's u_k.
+/// them, because GCC 12's SLP vectorizer, at -O2 and up, left elements of
+/// a direct double -> float -> double copy unrounded), and the closed
+/// loop's u_k.
 struct Recording {
   std::vector<JointState<double>> state;
   std::vector<ReferenceSample<double>> reference;
