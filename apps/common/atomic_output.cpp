@@ -2,6 +2,7 @@
 #include "atomic_output.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -29,6 +30,27 @@ extern "C" void removeTemporaryAndDie(int sig) {
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
+
+// Holds SIGINT and SIGTERM back while the temporary file is created and
+// its name handed to the handler: a signal in between would end the
+// process by default and leave the file behind. One that arrives meanwhile
+// is delivered when the guard goes, to the handler.
+class TerminationSignalsHeld {
+ public:
+  TerminationSignalsHeld() noexcept {
+    sigset_t held;
+    sigemptyset(&held);
+    sigaddset(&held, SIGINT);
+    sigaddset(&held, SIGTERM);
+    ::pthread_sigmask(SIG_BLOCK, &held, &previous_);
+  }
+  ~TerminationSignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  TerminationSignalsHeld(const TerminationSignalsHeld&) = delete;
+  TerminationSignalsHeld& operator=(const TerminationSignalsHeld&) = delete;
+
+ private:
+  sigset_t previous_;
+};
 
 std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
 
@@ -66,6 +88,7 @@ AtomicOutput::AtomicOutput(const std::string& destination, const std::string& fl
     return;
   }
   const fs::path folder = checkedFolder(destination, flag);
+  const TerminationSignalsHeld held;
   const std::string base =
       (folder / ("." + fs::path(destination).filename().string() + "." + std::to_string(::getpid())))
           .string();
