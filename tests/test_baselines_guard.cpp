@@ -193,11 +193,7 @@ TEMPLATE_PRODUCT_TEST_CASE("baselines in float agree with double over a whole ru
       JointState<float> x;
       x.theta = td.theta[k].template cast<float>();
       x.omega = td.omega[k].template cast<float>();
-      ReferenceSample<float> r;
-      r.theta = td.ref[k].theta.template cast<float>();
-      r.omega = td.ref[k].omega.template cast<float>();
-      r.alpha = td.ref[k].alpha.template cast<float>();
-      const V3 uf = cf.step(x, r).template cast<double>();
+      const V3 uf = cf.step(x, td.ref[k].template cast<float>()).template cast<double>();
       u_max = std::max(u_max, td.u[k].cwiseAbs().maxCoeff());
       diff = std::max(diff, (uf - td.u[k]).cwiseAbs().maxCoeff());
     }

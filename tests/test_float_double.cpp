@@ -238,16 +238,10 @@ double controllerDifference() {
     rd.omega = VecD(0.5, 1.0, 0.3);
     xd.theta = VecD(0.2 + 0.45 * t, 0.3 + 0.9 * t, 0.1 + 0.31 * t);
     xd.omega = VecD(0.45, 0.9, 0.31);
-    fingersmc::JointState<float> xf;
-    xf.theta = xd.theta.cast<float>();
-    xf.omega = xd.omega.cast<float>();
-    fingersmc::ReferenceSample<float> rf;
-    rf.theta = rd.theta.cast<float>();
-    rf.omega = rd.omega.cast<float>();
     fingersmc::TendonForces<double> fd;
     fingersmc::TendonForces<float> ff;
     const VecD ud = cd.step(xd, rd, fd);
-    const VecF uf = cf.step(xf, rf, ff);
+    const VecF uf = cf.step(xd.cast<float>(), rd.cast<float>(), ff);
     worst = std::max(worst, relDiff(uf, ud));
   }
   return worst;
@@ -321,4 +315,30 @@ TEST_CASE("float validation flags the same fields as double") {
     CHECK(rf[i].index == rd[i].index);
   }
   (void)kPi;
+}
+
+TEST_CASE("a state and a reference sample cast entry by entry, every field") {
+  // Nine distinct values, none a float, so a field left out or swapped in
+  // cast() shows.
+  fingersmc::JointState<double> x;
+  fingersmc::ReferenceSample<double> r;
+  for (int i = 0; i < 3; ++i) {
+    x.theta(i) = 0.1 + 0.01 * i;
+    x.omega(i) = -0.2 - 0.01 * i;
+    r.theta(i) = 0.3 + 0.01 * i;
+    r.omega(i) = -0.4 - 0.01 * i;
+    r.alpha(i) = 0.5 + 0.01 * i;
+  }
+  const fingersmc::JointState<float> xf = x.cast<float>();
+  const fingersmc::ReferenceSample<float> rf = r.cast<float>();
+  for (int i = 0; i < 3; ++i) {
+    CHECK(xf.theta(i) == static_cast<float>(x.theta(i)));
+    CHECK(xf.omega(i) == static_cast<float>(x.omega(i)));
+    CHECK(rf.theta(i) == static_cast<float>(r.theta(i)));
+    CHECK(rf.omega(i) == static_cast<float>(r.omega(i)));
+    CHECK(rf.alpha(i) == static_cast<float>(r.alpha(i)));
+  }
+  // Widening back is exact.
+  CHECK(xf.cast<double>().theta == xf.theta.cast<double>());
+  CHECK(rf.cast<double>().alpha == rf.alpha.cast<double>());
 }

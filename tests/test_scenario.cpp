@@ -409,9 +409,7 @@ TEST_CASE("a float controller sees the state rounded to float and drives the dou
   for (const TraceRow& row : flt.rows) {
     const auto ref = o.reference.evaluate(row.t_s);
     const JointState<float> x{row.theta.cast<float>(), row.omega.cast<float>()};
-    const fingersmc::ReferenceSample<float> r{ref.theta.cast<float>(), ref.omega.cast<float>(),
-                                              ref.alpha.cast<float>()};
-    differing += c.step(x, r).cast<double>() == row.u ? 0 : 1;
+    differing += c.step(x, ref.cast<float>()).cast<double>() == row.u ? 0 : 1;
   }
   CHECK(differing == 0);
   // float against double: the same run to float precision, but not the

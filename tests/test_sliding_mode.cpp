@@ -245,11 +245,7 @@ TEST_CASE("float and double step() agree over a whole run") {
     JointState<float> x;
     x.theta = td.theta[k].cast<float>();
     x.omega = td.omega[k].cast<float>();
-    ReferenceSample<float> r;
-    r.theta = td.ref[k].theta.cast<float>();
-    r.omega = td.ref[k].omega.cast<float>();
-    r.alpha = td.ref[k].alpha.cast<float>();
-    const V3 uf = cf.step(x, r).cast<double>();
+    const V3 uf = cf.step(x, td.ref[k].cast<float>()).cast<double>();
     u_max = std::max(u_max, td.u[k].cwiseAbs().maxCoeff());
     diff = std::max(diff, (uf - td.u[k]).cwiseAbs().maxCoeff());
   }

@@ -186,7 +186,7 @@ class ControllerBase {
   }
 
   // The body of both step()s, which are flattened where the build has
-  // SIMD lanes (joint_lanes.hpp): otherwise GCC keeps it, the sin/cos
+  // SIMD lanes (trig.hpp): otherwise GCC keeps it, the sin/cos
   // kernel and M(th) out of line, and the Trig goes through memory.
   template <class StepTrig>
   void stepWithTrig(const JointState<Scalar>& x, const ReferenceSample<Scalar>& ref,

@@ -5,7 +5,6 @@
 // are in docs/model.md (the paper's Appendix A is lost).
 #pragma once
 
-#include "fingersmc/joint_lanes.hpp"
 #include "fingersmc/model.hpp"
 #include "fingersmc/spd_solve.hpp"
 #include "fingersmc/trig.hpp"
@@ -129,7 +128,7 @@ DynamicsTerms<Scalar> dynamicsTerms(const Model<Scalar>& model, const Trig<Scala
 }
 
 /// Forward dynamics th'' = M^-1 (u + tau_d - C - G), paper eq. (1).
-/// Flattened where the build has lanes (joint_lanes.hpp): the sines and
+/// Flattened where the build has lanes (trig.hpp): the sines and
 /// cosines stay in registers on their way to C, G and M.
 template <class Scalar>
 FINGERSMC_LANES_FLATTEN JointVector<Scalar> forwardDynamics(

@@ -15,22 +15,6 @@
 #include <emmintrin.h>
 #endif
 
-/// Where the build has SIMD lanes (GCC, Clang): FINGERSMC_LANES_FLATTEN
-/// inlines every call in a hot function's body, recursively, because a
-/// translation unit that calls the sin/cos kernel and the M, C and G
-/// helpers from several places gets them out of line and passes their
-/// results through memory; FINGERSMC_LANES_COLD keeps a path that runs
-/// once (a lazy start) out of such a body. Builds without lanes (the
-/// Cortex-M4F) leave the choice to the compiler. Inlining does not change
-/// a result where no multiply-add is contracted (x86-64 without FMA).
-#if defined(FINGERSMC_SIMD_TRIG)
-#define FINGERSMC_LANES_FLATTEN __attribute__((flatten))
-#define FINGERSMC_LANES_COLD __attribute__((noinline, cold))
-#else
-#define FINGERSMC_LANES_FLATTEN
-#define FINGERSMC_LANES_COLD
-#endif
-
 namespace fingersmc::detail {
 
 #if defined(FINGERSMC_SIMD_TRIG)

@@ -54,6 +54,14 @@ template <class Scalar>
 struct JointState {
   JointVector<Scalar> theta = JointVector<Scalar>::Zero();  ///< joint angles [rad]
   JointVector<Scalar> omega = JointVector<Scalar>::Zero();  ///< joint rates [rad/s]
+
+  /// The same state in the scalar type To, each entry rounded as by
+  /// static_cast (Eigen's cast()): how a double simulation feeds a float
+  /// controller.
+  template <class To>
+  JointState<To> cast() const noexcept {
+    return JointState<To>{theta.template cast<To>(), omega.template cast<To>()};
+  }
 };
 
 /// The reference at one sample: th_r, th_r', th_r'' (spec 6).
@@ -62,6 +70,13 @@ struct ReferenceSample {
   JointVector<Scalar> theta = JointVector<Scalar>::Zero();  ///< [rad]
   JointVector<Scalar> omega = JointVector<Scalar>::Zero();  ///< [rad/s]
   JointVector<Scalar> alpha = JointVector<Scalar>::Zero();  ///< [rad/s^2]
+
+  /// The same sample in the scalar type To, as JointState::cast().
+  template <class To>
+  ReferenceSample<To> cast() const noexcept {
+    return ReferenceSample<To>{theta.template cast<To>(), omega.template cast<To>(),
+                               alpha.template cast<To>()};
+  }
 };
 
 }  // namespace fingersmc

@@ -23,13 +23,6 @@ SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOpt
   return castControllerOptions<float, SlidingModeController<double>>(d);
 }
 
-JointState<float> toFloat(const JointState<double>& x) {
-  JointState<float> y;
-  y.theta = x.theta.cast<float>();
-  y.omega = x.omega.cast<float>();
-  return y;
-}
-
 PilIdentity configureFirmware(PilController& controller, const sim::ScenarioOptions& o,
                               PilInterface interface) {
   const PilIdentity id = controller.handshake(effectiveSmcOptions(o), interface);
@@ -53,7 +46,7 @@ sim::ExternalController firmwareController(PilController& controller, CommandObs
   return [&controller, observe = std::move(observe)](long k, const JointState<double>& measured,
                                                      const ReferenceSample<double>&) {
     if (k == 0) controller.reset(measured.theta.cast<float>());
-    const PilCommand c = controller.step(k, toFloat(measured));
+    const PilCommand c = controller.step(k, measured.cast<float>());
     if (observe) observe(k, c);
     return externalStepOf(c);
   };

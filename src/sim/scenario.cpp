@@ -139,9 +139,8 @@ JointVector<double> stepController(C& c, long k, const JointState<double>& seen,
                                    const JointVector<double>& comparison_lambda, TraceRow& row,
                                    ScenarioResult& result) {
   using S = typename std::decay_t<decltype(c.u())>::Scalar;
-  const JointState<S> x{seen.theta.template cast<S>(), seen.omega.template cast<S>()};
-  const ReferenceSample<S> r{ref.theta.template cast<S>(), ref.omega.template cast<S>(),
-                             ref.alpha.template cast<S>()};
+  const JointState<S> x = seen.template cast<S>();
+  const ReferenceSample<S> r = ref.template cast<S>();
   if (k == 0) c.reset(x.theta);
   TendonForces<S> forces;
   const JointVector<double> u = c.step(x, r, forces).template cast<double>();

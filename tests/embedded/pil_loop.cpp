@@ -157,7 +157,7 @@ std::vector<LoopRow> runFirmware(const Args& a, const sim::ScenarioOptions& o, d
   std::vector<LoopRow> rows = pil::test::runClosedLoop(
       o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>&) {
         if (k == 0) controller.reset(seen.theta.cast<float>());
-        return fromCommand(controller.step(k, pil::toFloat(seen)));
+        return fromCommand(controller.step(k, seen.cast<float>()));
       });
   loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rows;
@@ -167,11 +167,11 @@ std::vector<LoopRow> runHost(const sim::ScenarioOptions& o) {
   SlidingModeController<float> c(pil::effectiveSmcOptions(o));
   return pil::test::runClosedLoop(
       o, [&](long k, const JointState<double>& seen, const ReferenceSample<double>& ref) {
-        const JointState<float> x = pil::toFloat(seen);
+        const JointState<float> x = seen.cast<float>();
         if (k == 0) c.reset(x.theta);
         TendonForces<float> f;
         StepOutput s;
-        s.u = c.step(x, pil::roundToFloat(ref), f).cast<double>();
+        s.u = c.step(x, ref.cast<float>(), f).cast<double>();
         s.forces.flexor = f.flexor.cast<double>();
         s.forces.extensor = f.extensor.cast<double>();
         s.sigma = c.sigma().cast<double>();

@@ -51,23 +51,6 @@ constexpr double kInstructionsPerTick = 1e9 / 25e6;
 /// Largest stack a step may use below its caller [bytes] (see reportStack()).
 constexpr std::uint32_t kStackBudgetBytes = 512;
 
-template <class To, class From>
-JointState<To> castState(const JointState<From>& x) {
-  JointState<To> y;
-  y.theta = x.theta.template cast<To>();
-  y.omega = x.omega.template cast<To>();
-  return y;
-}
-
-template <class To, class From>
-ReferenceSample<To> castReference(const ReferenceSample<From>& r) {
-  ReferenceSample<To> y;
-  y.theta = r.theta.template cast<To>();
-  y.omega = r.omega.template cast<To>();
-  y.alpha = r.alpha.template cast<To>();
-  return y;
-}
-
 /// The recorded default scenario: inputs in double, the same rounded to
 /// float (the firmware's inputs, stored: the host's double run widens
 /// them, because GCC 12's SLP vectorizer, at -O2 and up, left elements of
@@ -95,8 +78,8 @@ Recording recordDefaultScenario(const std::string& csv) {
     r.reference.push_back(
         options.reference.evaluate(static_cast<double>(k) * options.dt_s));  // spec 7: t_k = k dt
     r.u_loop.push_back(row.u);
-    r.state_f.push_back(castState<float>(r.state.back()));
-    r.reference_f.push_back(castReference<float>(r.reference.back()));
+    r.state_f.push_back(r.state.back().cast<float>());
+    r.reference_f.push_back(r.reference.back().cast<float>());
   }
   return r;
 }
@@ -116,7 +99,7 @@ HostRun runOnFloatInputs(const Recording& rec) {
   for (std::size_t k = 0; k < rec.state.size(); ++k) {
     TendonForces<Scalar> f;
     const JointVector<Scalar> u =
-        c.step(castState<Scalar>(rec.state_f[k]), castReference<Scalar>(rec.reference_f[k]), f);
+        c.step(rec.state_f[k].template cast<Scalar>(), rec.reference_f[k].template cast<Scalar>(), f);
     out.u.push_back(u.template cast<double>());
     TendonForces<double> fd;
     fd.flexor = f.flexor.template cast<double>();

@@ -49,11 +49,7 @@ Trace runLoop(Controller& c, const Rk4Plant& plant, RefFn reference, JointVector
     JointState<S> x;
     x.theta = th.cast<S>();
     x.omega = w.cast<S>();
-    ReferenceSample<S> rs;
-    rs.theta = r.theta.cast<S>();
-    rs.omega = r.omega.cast<S>();
-    rs.alpha = r.alpha.cast<S>();
-    const JointVector<double> u = c.step(x, rs).template cast<double>();
+    const JointVector<double> u = c.step(x, r.template cast<S>()).template cast<double>();
     tr.e.push_back(r.theta - th);
     tr.sigma.push_back(c.sigma().template cast<double>());
     tr.u.push_back(u);

@@ -62,21 +62,13 @@ inline std::uint32_t referenceDigest(const PolynomialReference<double>& r, doubl
   return fingersmc_pil_reference_digest(&w);
 }
 
-/// A double reference sample rounded to float, as a float controller is
-/// fed on the host (sim::runScenario with ControllerScalar::float32).
-inline ReferenceSample<float> roundToFloat(const ReferenceSample<double>& r) noexcept {
-  ReferenceSample<float> f;
-  f.theta = r.theta.cast<float>();
-  f.omega = r.omega.cast<float>();
-  f.alpha = r.alpha.cast<float>();
-  return f;
-}
-
 /// The reference the controller sees at sample k: evaluated in double at
-/// t_k = k dt_s (as runScenario's integer tick, spec 7), then rounded.
+/// t_k = k dt_s (as runScenario's integer tick, spec 7), then rounded to
+/// float, as a float controller is fed on the host (sim::runScenario with
+/// ControllerScalar::float32).
 inline ReferenceSample<float> floatReferenceAt(const PolynomialReference<double>& r, double dt_s,
                                                std::uint32_t k) noexcept {
-  return roundToFloat(r.evaluate(static_cast<double>(k) * dt_s));
+  return r.evaluate(static_cast<double>(k) * dt_s).cast<float>();
 }
 
 }  // namespace fingersmc::pil

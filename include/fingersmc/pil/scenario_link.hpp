@@ -21,9 +21,6 @@ namespace fingersmc::pil {
 /// firmware runs the paper's SMC only.
 SlidingModeController<float>::Options effectiveSmcOptions(const sim::ScenarioOptions& o);
 
-/// The measurement rounded to float, as the link sends it.
-JointState<float> toFloat(const JointState<double>& x);
-
 /// The handshake with the scenario's effective SMC options (run through
 /// `interface`), then the scenario's reference and sample period: what
 /// the firmware needs before firmwareController's first step.
