@@ -65,14 +65,36 @@ else()
 endif()
 set(FINGERSMC_BOARD "${_fingersmc_board_default}" CACHE STRING
   "Board whose firmware images to build (cmake/boards/<board>/; empty: none)")
-# Off by default (the toolchain lets GCC fuse a*b+c into the M4's VFMA,
-# faster and as accurate); ON gives float results equal to a host build
-# without FMA bit for bit (docs/embedded.md, "Agreement"). It applies to the
-# whole tree, so that the C interface and the images agree.
-option(FINGERSMC_FIRMWARE_NO_FP_CONTRACT "Compile everything with -ffp-contract=off" OFF)
-if(FINGERSMC_FIRMWARE_NO_FP_CONTRACT)
+# GCC and Clang fuse a*b+c into one FMA instruction wherever the target
+# has one (-march=native or x86-64-v3 on a host, every AArch64, the M4's
+# VFMA), and whether they do depends on how the code around an expression
+# was inlined, so two code paths that compute the same expression no
+# longer agree to the bit. ON, the default on a host, compiles fingersmc's
+# own code with -ffp-contract=off, so that what the library promises bit
+# for bit within one build holds on every host: the SIMD lanes equal the
+# scalar code, `finger_sim --scalar float` equals the exact PIL firmware,
+# a replayed controller equals the run it replays. On plain x86-64, which
+# has no FMA, it changes nothing. OFF by default when cross-compiling (the
+# M4's VFMA is faster and as accurate); ON there gives float results
+# equal to a host build bit for bit (docs/embedded.md, "Agreement"). It
+# applies to the whole tree, so that the C interface and the images agree.
+# Header-only consumers compile the core with their own flags.
+option(FINGERSMC_NO_FP_CONTRACT "Compile fingersmc's own code with -ffp-contract=off (no fused multiply-add)"
+  ${_fingersmc_host})
+if(FINGERSMC_NO_FP_CONTRACT)
   add_compile_options($<$<COMPILE_LANG_AND_ID:C,GNU,Clang>:-ffp-contract=off>
                       $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
+elseif(FINGERSMC_BUILD_TESTS)
+  include(CheckCXXSourceCompiles)
+  check_cxx_source_compiles("
+    #if !defined(__FMA__) && !defined(__ARM_FEATURE_FMA)
+    #error no fused multiply-add
+    #endif
+    int main() { return 0; }" FINGERSMC_TARGET_HAS_FMA)
+  if(FINGERSMC_TARGET_HAS_FMA)
+    message(WARNING "fingersmc: FINGERSMC_NO_FP_CONTRACT is OFF for a target with fused multiply-add; "
+                    "the tests that compare two code paths bit for bit expect it ON")
+  endif()
 endif()
 option(FINGERSMC_WARNINGS_AS_ERRORS "Treat warnings on our own code as errors" OFF)
 option(FINGERSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

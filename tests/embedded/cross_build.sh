@@ -61,7 +61,7 @@ if [ -n "$looked_for" ]; then
   echo "cross_build: the cross configure looked for host packages: $(echo "$looked_for" | tr '\n' ' ')"
   exit 1
 fi
-if [ "$replay_tool" != "-" ]; then build_tree tree-exact replay -DFINGERSMC_FIRMWARE_NO_FP_CONTRACT=ON; fi
+if [ "$replay_tool" != "-" ]; then build_tree tree-exact replay -DFINGERSMC_NO_FP_CONTRACT=ON; fi
 
 # The images the tree lists (tests/embedded/firmware/CMakeLists.txt keeps
 # the one list), plus the exact replay.
