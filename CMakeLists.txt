@@ -86,6 +86,7 @@ if(FINGERSMC_NO_FP_CONTRACT)
                       $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
 elseif(FINGERSMC_BUILD_TESTS)
   include(CheckCXXSourceCompiles)
+  unset(FINGERSMC_TARGET_HAS_FMA CACHE)  # asked again at every configure: the flags may have changed
   check_cxx_source_compiles("
     #if !defined(__FMA__) && !defined(__ARM_FEATURE_FMA)
     #error no fused multiply-add
