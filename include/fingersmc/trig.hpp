@@ -214,7 +214,8 @@ typedef std::uint32_t Uint32x4 __attribute__((vector_size(16)));
 /// results through memory; FINGERSMC_LANES_COLD keeps a path that runs
 /// once (a lazy start) out of such a body. Builds without lanes (the
 /// Cortex-M4F) leave the choice to the compiler. Inlining does not change
-/// a result where no multiply-add is contracted (x86-64 without FMA).
+/// a result where no multiply-add is contracted (x86-64 without FMA, or
+/// -ffp-contract=off: FINGERSMC_NO_FP_CONTRACT in CMakeLists.txt).
 #if defined(FINGERSMC_SIMD_TRIG)
 #define FINGERSMC_LANES_FLATTEN __attribute__((flatten))
 #define FINGERSMC_LANES_COLD __attribute__((noinline, cold))
