@@ -18,6 +18,20 @@ if(FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITIZE)
   set_tests_properties(sanitize_asan_ubsan PROPERTIES LABELS "sanitize" TIMEOUT 1800 PROCESSORS 2)
 endif()
 
+# ---- exactness on a target with FMA -----------------------------------------
+# A nested tree built for AVX2 + FMA (or AArch64) with the project's default
+# FINGERSMC_NO_FP_CONTRACT, and the tests that compare two code paths bit for
+# bit (tests/reliability/run_fma_exactness.sh); skipped (77) on a processor
+# without FMA. PROCESSORS 2: it builds with -j2.
+if(FINGERSMC_NESTED_TESTS AND NOT FINGERSMC_SANITIZE)
+  add_test(NAME exactness_with_fma
+    COMMAND bash ${FINGERSMC_RELIABILITY_DIR}/run_fma_exactness.sh
+      ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/nested-fma ${CMAKE_GENERATOR}
+      ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER})
+  set_tests_properties(exactness_with_fma PROPERTIES LABELS "core" TIMEOUT 1200 PROCESSORS 2
+                       SKIP_RETURN_CODE 77)
+endif()
+
 # ---- libFuzzer targets (clang only; the 'fuzz' preset or scripts/run-fuzz.sh)
 option(FINGERSMC_FUZZ "Build the libFuzzer targets (needs clang; see scripts/run-fuzz.sh)" OFF)
 if(FINGERSMC_FUZZ)
