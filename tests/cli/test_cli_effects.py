@@ -21,7 +21,8 @@ def group_effects(controllers):
     b = base[2]
     effects_of_run_and_fault(b)
     effects_of_smc(b)
-    effects_of_plant_and_output(b, controllers)
+    effects_of_integrator(b)
+    effects_of_reference_and_output(controllers)
 
 
 def effects_of_run_and_fault(b):
@@ -131,8 +132,8 @@ def effects_of_smc(b):
               "--gravity 9.81,0: u_eq_hat(0) = G(theta(0)) with that gravity")
 
 
-def effects_of_plant_and_output(b, controllers):
-    """The integrator, its tolerances, the reference, --quiet and --controller."""
+def effects_of_integrator(b):
+    """--integrator erk and etd against cvode, their step counts, --rtol and --atol."""
     # --integrator erk agrees with cvode (1e-6 rad: both at rtol 1e-8 on ~2 rad).
     d = fresh_dir("eff_erk")
     rc, out, _ = run(["--integrator", "erk"], cwd=d, expect=0)
@@ -179,6 +180,10 @@ def effects_of_plant_and_output(b, controllers):
     s0, s1, s2 = steps([]), steps(["--rtol", "1e-5"]), steps(["--atol", "1e-6", "--rtol", "1e-5"])
     check(s1 < s0, f"--rtol 1e-5 takes fewer steps than the default ({s1} against {s0})")
     check(s2 <= s1, f"--atol 1e-6 takes no more steps than 1e-10 ({s2} against {s1})")
+
+
+def effects_of_reference_and_output(controllers):
+    """--reference and --fit-order, --quiet, and every --controller kind."""
     # --reference and --fit-order: a quadratic in degrees, fitted at order 2,
     # is reproduced at the sample times (1e-9 rad: QR on 13 points).
     d = fresh_dir("eff_ref")
