@@ -14,7 +14,8 @@ docs/*.md and data/README.md):
    list item), every line that starts like a command: with a program of
    the tree (see 3), a "$ " prompt (removed), or one of the tools of 3 or
    for, while, if, cd, export, env, cat, cut, cmp, diff, grep, head, tail,
-   ls, mkdir. Other lines of an indented block (formulas, output shown) are
+   ls, mkdir, or the measuring tools valgrind, callgrind_annotate, perf,
+   objdump, c++. Other lines of an indented block (formulas, output shown) are
    not commands.
 3. In prose and tables, an inline code span with arguments whose first word
    is a program of the tree (build/..., scripts/..., tests/..., apps/...,
@@ -54,7 +55,7 @@ INLINE_TOOLS = {"cmake", "ctest", "bash", "sh", "python3", "/usr/bin/python3", "
                 "qemu-system-arm", "git"}
 INLINE_PREFIXES = ("build/", "scripts/", "tests/", "apps/", "./")
 BLOCK_WORDS = {"for", "while", "if", "cd", "export", "env", "cat", "cut", "cmp", "diff", "grep", "head",
-               "tail", "ls", "mkdir"}
+               "tail", "ls", "mkdir", "valgrind", "callgrind_annotate", "perf", "objdump", "c++"}
 FENCE = re.compile(r"^\s{0,3}(`{3,}|~{3,})\s*([^\s`]*)")
 LIST_ITEM = re.compile(r"^\s*(?:[-*+]|\d+[.)])\s")
 SPAN = re.compile(r"(?<!`)`([^`]+)`(?!`)")

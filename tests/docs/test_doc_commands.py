@@ -40,6 +40,7 @@ build/bin/not_a_command --x
 
     M33 = k3
     scripts/plot_trace.py a.csv --outdir figs
+    valgrind --tool=callgrind build/bin/finger_sim  # not run by the docs test: valgrind run
 
 - a list item
 
@@ -68,6 +69,7 @@ def test_extraction():
                     "build/bin/finger_sim --out a.csv",
                     "for c in smc pid; do build/bin/finger_sim --controller $c --out $c.csv done",
                     "scripts/plot_trace.py a.csv --outdir figs",
+                    "valgrind --tool=callgrind build/bin/finger_sim",
                     "ctest --test-dir build -L docs"],
           f"the commands of the page: {texts}")
     by_text = dict(zip(texts, cmds))
@@ -80,6 +82,9 @@ def test_extraction():
     c = by_text.get("build/bin/finger_sim --out a.csv")
     check(c is not None and c.line == 9 and c.expects == [(10, "max, whole run 0.0624 0.1884 0.2375")],
           "a block command and its # expect: line")
+    c = by_text.get("valgrind --tool=callgrind build/bin/finger_sim")
+    check(c is not None and c.skip_reason == "valgrind run",
+          "a measuring tool's line in an indented block is a command, with its marker")
     loop = [x for x in cmds if x.text.startswith("for ")]
     check(len(loop) == 1 and loop[0].line == 11 and loop[0].skip_reason == "long, 1 min",
           "a for loop over four lines is one command, marked on its last line")
