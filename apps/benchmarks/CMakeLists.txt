@@ -100,12 +100,15 @@ endif()
 # ---- the closed loop (needs fingersmc::sim and fingersmc::io) --------------
 if(TARGET fingersmc::sim AND TARGET fingersmc::io)
   # The smoke run times the default rate and tolerance only (a few seconds).
-  # bench_plain_cvode.cpp is the same loop as a plain CVODE program: it
-  # calls CVODE itself and uses the plant's internal right-hand side.
-  find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
-  fingersmc_add_benchmark(fingersmc_bench_closed_loop SOURCES bench_closed_loop.cpp bench_plain_cvode.cpp
-    LIBS fingersmc::sim fingersmc::io SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint
-    SMOKE_ARGS "--benchmark_filter=(BM_closedLoop/.*|BM_plainCvode)/rtol:1e-08/rate_Hz:1000")
+  # bench_plain_cvode.cpp is the same loop as a plain CVODE program, and
+  # bench_batched_erk.cpp many runs of it in one ARKODE instance: both call
+  # SUNDIALS themselves and use the plant's internal right-hand side.
+  find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode nvecserial sunnonlinsolfixedpoint)
+  fingersmc_add_benchmark(fingersmc_bench_closed_loop
+    SOURCES bench_closed_loop.cpp bench_plain_cvode.cpp bench_batched_erk.cpp
+    LIBS fingersmc::sim fingersmc::io SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial
+         SUNDIALS::sunnonlinsolfixedpoint
+    SMOKE_ARGS "--benchmark_filter=(BM_closedLoop/.*|BM_plainCvode)/rtol:1e-08/rate_Hz:1000|BM_ownErkNoFault/.*|BM_batchedErk/.*/runs:8")
   target_include_directories(fingersmc_bench_closed_loop PRIVATE "${PROJECT_SOURCE_DIR}/src/sim")
   target_compile_definitions(fingersmc_bench_closed_loop PRIVATE
     "FINGERSMC_DEFAULT_REFERENCE_CSV=\"${PROJECT_SOURCE_DIR}/data/index_finger_closing.csv\"")
