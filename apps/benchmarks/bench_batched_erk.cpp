@@ -32,18 +32,16 @@ void check(int flag, const char* call) {
   if (flag < 0) throw std::runtime_error(std::string(call) + " failed");
 }
 
-/// Every run's plant: the same equations, each with its own input.
-struct Batch {
-  std::vector<PlantDynamics> plants;
-};
+/// Every run's plant (the same equations, each with its own input) on its
+/// six entries of the batch's state.
+using Batch = std::vector<PlantDynamics>;
 
 int rhsFn(sunrealtype, N_Vector y, N_Vector ydot, void* user) {
-  const Batch& b = *static_cast<const Batch*>(user);
+  const Batch& plants = *static_cast<const Batch*>(user);
   const double* x = N_VGetArrayPointer(y);
   double* dx = N_VGetArrayPointer(ydot);
   int flag = 0;
-  for (std::size_t r = 0; r < b.plants.size(); ++r)
-    flag |= b.plants[r].rhs(x + kStates * r, dx + kStates * r);
+  for (std::size_t r = 0; r < plants.size(); ++r) flag |= plants[r].rhs(x + kStates * r, dx + kStates * r);
   return flag;
 }
 
@@ -94,8 +92,8 @@ BatchedRun runBatchedErkLoop(const PolynomialReference<double>& reference, doubl
                              int runs, int steps_per_sample) {
   sim::PlantOptions po;
   po.fault.enabled = false;
-  Batch batch{std::vector<PlantDynamics>(static_cast<std::size_t>(runs), PlantDynamics(po))};
-  BatchedErk erk(batch, runs, dt_s / steps_per_sample);
+  Batch plants(static_cast<std::size_t>(runs), PlantDynamics(po));
+  BatchedErk erk(plants, runs, dt_s / steps_per_sample);
   SlidingModeController<double>::Options co;
   co.dt_s = dt_s;
   co.model = po.params;
@@ -103,18 +101,18 @@ BatchedRun runBatchedErkLoop(const PolynomialReference<double>& reference, doubl
                                                          SlidingModeController<double>(co));
   double* d = erk.data();
   const JointVector<double> th0 = reference.evaluate(0.0).theta;
-  for (int r = 0; r < runs; ++r)
+  for (int r = 0; r < runs; ++r) {
     for (int i = 0; i < kJoints; ++i) d[kStates * r + i] = th0(i);
+    controllers[r].reset(th0);
+  }
   const long n = static_cast<long>(std::ceil(duration_s / dt_s - 1e-9));
   BatchedRun run;
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * dt_s;
     const ReferenceSample<double> ref = reference.evaluate(t);
     for (int r = 0; r < runs; ++r) {
-      const JointState<double> x = stateOf(d + kStates * r);
-      if (k == 0) controllers[r].reset(x.theta);
       TendonForces<double> forces;
-      batch.plants[r].u = controllers[r].step(x, ref, forces);
+      plants[r].u = controllers[r].step(stateOf(d + kStates * r), ref, forces);
     }
     run.theta_first.push_back(stateOf(d).theta);
     run.theta_last.push_back(stateOf(d + kStates * (runs - 1)).theta);
